@@ -1,0 +1,28 @@
+"""Analysis of a roll record, measured or simulated (SPEC 7).
+
+Spectrum and Morlet scalogram, phase portrait, amplitude-velocity diagram, stroboscopic section, steady
+state, and impacts against a barrier found in a measured angle record. Every function takes plain arrays
+(times in s, angles in rad) and returns an :class:`xarray.Dataset` (or a small result object) whose
+variables carry ``long_name`` and ``units``. Nothing here imports matplotlib.
+"""
+
+from .impacts import detect_impacts, impact_map, impacts_per_period
+from .portraits import amplitude_velocity, phase_portrait, stroboscopic
+from .spectral import spectrum
+from .steady import SteadyState, steady_state
+from .wavelet import period_to_scale, scale_to_period, scalogram
+
+__all__ = [
+    "spectrum",
+    "scalogram",
+    "scale_to_period",
+    "period_to_scale",
+    "phase_portrait",
+    "amplitude_velocity",
+    "stroboscopic",
+    "steady_state",
+    "SteadyState",
+    "detect_impacts",
+    "impacts_per_period",
+    "impact_map",
+]

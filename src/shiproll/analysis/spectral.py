@@ -1,0 +1,124 @@
+"""One-sided amplitude spectrum of a uniformly sampled record, with refined peak frequencies (SPEC 7)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import minimize_scalar
+
+from .._metadata import attrs
+from .._validation import finite_array
+
+__all__ = ["spectrum"]
+
+
+def uniform_record(t, x, *, rtol: float = 0.01, min_size: int = 4) -> tuple[np.ndarray, np.ndarray, float]:
+    """Validate a record ``(t, x)`` and return it as arrays with its sampling interval ``dt`` [s].
+
+    The intervals must all lie within ``rtol`` (relative) of their median, as for the KVLCC2 records whose
+    clock jitters by about 1e-5 s at 100 Hz.
+    """
+    t = finite_array("t", t, min_size=min_size)
+    x = finite_array("x", x, min_size=min_size)
+    if t.shape != x.shape:
+        raise ValueError(f"t and x must have the same length, got {t.size} and {x.size}; pass matching arrays")
+    steps = np.diff(t)
+    if (steps <= 0).any():
+        i = int(np.flatnonzero(steps <= 0)[0]) + 1
+        raise ValueError(f"t must increase strictly, but t[{i}]={t[i]} follows t[{i - 1}]={t[i - 1]}; sort the record")
+    dt = float(np.median(steps))
+    dev = np.abs(steps - dt) / dt
+    if dev.max() > rtol:
+        i = int(np.argmax(dev > rtol))
+        raise ValueError(
+            f"t is not uniformly sampled: t[{i + 1}] - t[{i}] = {steps[i]:g} s against a median of {dt:g} s; "
+            f"resample the record first (shiproll.io.read_record(..., resample=True) or numpy.interp)"
+        )
+    return t, x, dt
+
+
+def _dtft_amplitude(t: np.ndarray, x0: np.ndarray, omega: float) -> float:
+    """Amplitude ``2 |sum x0 exp(-i omega t)| / N`` of the zero-mean record at any angular frequency."""
+    return 2.0 * abs(np.dot(x0, np.exp(-1j * omega * (t - t[0])))) / x0.size
+
+
+def spectrum(t, x, n_peaks: int = 3, *, units: str | None = None) -> xr.Dataset:
+    """One-sided amplitude spectrum by FFT with the largest peaks, their frequency refined between bins.
+
+    The amplitude at zero frequency is ``|mean(x)|`` (the mean is kept, SPEC 7); at the other bins it is
+    ``2 |X_k| / N``, so a sine of amplitude ``A`` on a bin reads ``A``. Each peak (a local maximum of the
+    spectrum, zero frequency excluded) is refined by maximising the discrete-time Fourier transform of the
+    zero-mean record between its neighbouring bins, which is zero padding carried to the limit: the
+    frequency of a pure sine is found to a small fraction of a bin even when it falls between bins.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+        Times [s], uniformly sampled (relative jitter under 1 %).
+    x : array_like, shape (n,)
+        Signal, e.g. roll angle [rad].
+    n_peaks : int
+        Number of peaks kept, largest first; fewer when the spectrum has fewer local maxima.
+    units : str, optional
+        Units of ``x``, written on ``amplitude`` and ``peak_amplitude`` (default "same as signal").
+
+    Returns
+    -------
+    xarray.Dataset
+        ``amplitude`` along ``omega`` [rad/s] with coordinate ``freq_hz`` [Hz]; ``peak_omega`` [rad/s],
+        ``peak_freq_hz`` [Hz] and ``peak_amplitude`` along ``peak``; ``attrs["dt"]`` [s].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(0.0, 60.0, 0.01)
+    >>> ds = spectrum(t, 0.1 * np.sin(2.7 * t))
+    >>> round(float(ds.peak_omega[0]), 3), round(float(ds.peak_amplitude[0]), 3)
+    (2.7, 0.1)
+    """
+    t, x, dt = uniform_record(t, x)
+    if isinstance(n_peaks, bool) or not isinstance(n_peaks, (int, np.integer)) or n_peaks < 1:
+        raise ValueError(f"n_peaks must be a positive integer, got {n_peaks!r}")
+    n = x.size
+    amp = 2.0 * np.abs(np.fft.rfft(x)) / n
+    amp[0] = abs(x.mean())
+    if n % 2 == 0:
+        amp[-1] /= 2.0  # the Nyquist bin has no mirror image
+    freq = np.fft.rfftfreq(n, dt)
+    omega = 2.0 * math.pi * freq
+    dw = omega[1]
+
+    inner = np.arange(1, amp.size - 1)
+    is_peak = (amp[inner] > amp[inner - 1]) & (amp[inner] >= amp[inner + 1])
+    idx = inner[is_peak]
+    idx = idx[np.argsort(amp[idx])[::-1]][:n_peaks]
+    x0 = x - x.mean()
+    p_omega, p_amp = [], []
+    for k in idx:
+        res = minimize_scalar(
+            lambda w: -_dtft_amplitude(t, x0, w),
+            bounds=(omega[k] - dw, omega[k] + dw),
+            method="bounded",
+            options={"xatol": 1e-7 * dw},
+        )
+        better = -res.fun >= amp[k]
+        p_omega.append(res.x if better else omega[k])
+        p_amp.append(-res.fun if better else amp[k])
+    p_omega = np.asarray(p_omega, dtype=float)
+    unit = {"units": units} if units is not None else {}
+    return xr.Dataset(
+        {
+            "amplitude": ("omega", amp, {**attrs("amplitude"), **unit}),
+            "peak_omega": ("peak", p_omega, attrs("peak_omega")),
+            "peak_freq_hz": ("peak", p_omega / (2.0 * math.pi), attrs("peak_freq_hz")),
+            "peak_amplitude": ("peak", np.asarray(p_amp, dtype=float), {**attrs("peak_amplitude"), **unit}),
+        },
+        coords={
+            "omega": ("omega", omega, attrs("omega")),
+            "freq_hz": ("omega", freq, attrs("freq_hz")),
+            "peak": ("peak", np.arange(p_omega.size), attrs("peak")),
+        },
+        attrs={"dt": dt, "n_samples": n},
+    )

@@ -1,0 +1,93 @@
+"""Vectorised evaluation of the compiled physics, so Python-side values come from the same code."""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .physics import free_force, restitution, excitation, restoring, mean_restitution, DYN
+
+_JIT = dict(cache=True, nogil=True)
+
+
+@njit(**_JIT)
+def _restoring_loop(x, sys):
+    out = np.empty_like(x)
+    for i in range(x.size):
+        out[i] = restoring(x[i], sys)
+    return out
+
+
+@njit(**_JIT)
+def _excitation_loop(t, sys):
+    out = np.empty_like(t)
+    for i in range(t.size):
+        out[i] = excitation(t[i], sys)
+    return out
+
+
+@njit(**_JIT)
+def _restitution_loop(v, sys, random, start):
+    out = np.empty_like(v)
+    for i in range(v.size):
+        out[i] = restitution(v[i], start + i, sys) if random else mean_restitution(v[i], sys)
+    return out
+
+
+@njit(**_JIT)
+def _acceleration_loop(t, phi, v, sys):
+    """Acceleration with Filippov's choice at ``v = 0``: zero inside the stick band."""
+    d = sys[DYN]
+    out = np.empty_like(t)
+    for i in range(t.size):
+        f = free_force(t[i], phi[i], sys)
+        if v[i] != 0.0:
+            s = 1.0 if v[i] > 0 else -1.0
+            out[i] = f - (d[0] * v[i] + d[1] * s * v[i] * v[i] + d[2] * v[i] ** 3 + d[3] * s)
+        elif abs(f) <= d[3]:
+            out[i] = 0.0
+        else:
+            out[i] = f - d[3] * (1.0 if f > 0 else -1.0)
+    return out
+
+
+def _flat(x):
+    return np.ascontiguousarray(np.atleast_1d(x).ravel(), dtype=np.float64)
+
+
+def _sys(model=None, excitation=None, law=None, random=False):
+    """A ``sys`` tuple with only the parts asked for filled in."""
+    from .pack import pack_barrier, pack_excitation, pack_restoring
+
+    z = np.zeros(1)
+    if model is not None:
+        poly, rx, rc, meta = pack_restoring(model)
+    else:
+        poly, rx, rc, meta = np.zeros(2), np.zeros(2), np.zeros((4, 1)), np.zeros(6)
+    if excitation is not None:
+        (harm, tab_t, tab_v, off), _, _ = pack_excitation(excitation, model)
+    else:
+        harm, tab_t, tab_v, off = np.zeros((0, 3)), z, z, np.zeros(1, np.int64)
+    bar, bv, be = pack_barrier(law, random=random)
+    return (np.zeros(4), poly, rx, rc, meta, harm, tab_t, tab_v, off, bar, bv, be)
+
+
+def _shape_like(out, x):
+    return out.reshape(np.shape(x)) if np.ndim(x) else float(out[0])
+
+
+def restoring_array(phi, model):
+    return _shape_like(_restoring_loop(_flat(phi), _sys(model=model)), phi)
+
+
+def excitation_array(t, excitation, model=None):
+    return _shape_like(_excitation_loop(_flat(t), _sys(model=model, excitation=excitation)), t)
+
+
+def restitution_array(speed, law, random=False, start=0):
+    sys = _sys(law=law, random=random)
+    return _shape_like(_restitution_loop(_flat(speed), sys, random, int(start)), speed)
+
+
+def acceleration_array(t, phi, v, sys):
+    return _acceleration_loop(_flat(t), _flat(phi), _flat(v), sys)

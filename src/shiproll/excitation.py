@@ -1,0 +1,307 @@
+"""Roll excitation per unit inertia ``xi(t)`` (SPEC 4). Excitations add with ``+``.
+
+For developers
+--------------
+A new excitation is one small class deriving from :class:`Excitation` that provides
+
+1. ``harmonics(model)`` -> float array (n, 3) of ``(amplitude [1/s^2], omega [rad/s], phase [rad])``
+   rows meaning ``amplitude * sin(omega t + phase)``, and/or
+2. ``tables(model)`` -> list of ``(t [s], values [1/s^2])`` pairs, linearly interpolated, ends held.
+
+``model`` is the :class:`~shiproll.RollModel` being simulated (for terms that scale with
+``omega_n``). Evaluation (``__call__``), sums and packing for the compiled engine then work unchanged.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import finite_array, finite_float, nonnegative_float, positive_float
+from .model import G_STANDARD
+
+_EMPTY = np.zeros((0, 3))
+
+
+class Excitation:
+    """Base class: ``xi(t) = sum of harmonics + sum of tables``."""
+
+    def harmonics(self, model=None) -> np.ndarray:
+        return _EMPTY
+
+    def tables(self, model=None) -> list:
+        return []
+
+    def __add__(self, other):
+        if not isinstance(other, Excitation):
+            return NotImplemented
+        return SumExcitation((self, other))
+
+    def __call__(self, t, model=None):
+        """Evaluate ``xi(t)`` [1/s^2] at times ``t`` [s] (through the compiled engine)."""
+        from .engine.evaluate import excitation_array
+
+        return excitation_array(np.asarray(t, dtype=float), self, model)
+
+
+@dataclass(frozen=True)
+class SumExcitation(Excitation):
+    """The sum of several excitations."""
+
+    terms: tuple
+
+    def __post_init__(self):
+        flat = []
+        for term in self.terms:
+            if not isinstance(term, Excitation):
+                raise TypeError(f"cannot add {type(term).__name__} to an excitation")
+            flat.extend(term.terms if isinstance(term, SumExcitation) else [term])
+        object.__setattr__(self, "terms", tuple(flat))
+
+    def harmonics(self, model=None):
+        parts = [t.harmonics(model) for t in self.terms]
+        return np.concatenate(parts) if parts else _EMPTY
+
+    def tables(self, model=None):
+        return [tab for t in self.terms for tab in t.tables(model)]
+
+
+@dataclass(frozen=True)
+class HarmonicMoment(Excitation):
+    """Harmonic roll moment ``xi = amplitude sin(omega t + phase)`` (HERM).
+
+    Parameters
+    ----------
+    amplitude : float
+        ``m0 = M0 / I_total`` [1/s^2].
+    omega : float
+        Angular frequency [rad/s], > 0.
+    phase : float
+        Phase [rad].
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> xi = sr.HarmonicMoment(2.0, 4.8)
+    >>> round(float(xi(0.1)), 6)
+    0.92493
+    """
+
+    amplitude: float
+    omega: float
+    phase: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "amplitude", finite_float("amplitude", self.amplitude))
+        object.__setattr__(self, "omega", positive_float("omega", self.omega))
+        object.__setattr__(self, "phase", finite_float("phase", self.phase))
+
+    @classmethod
+    def from_physical(cls, moment, inertia, omega, phase=0.0):
+        """From a moment amplitude ``M0`` [N m] and the total inertia [kg m^2]."""
+        return cls(finite_float("moment", moment) / positive_float("inertia", inertia), omega, phase)
+
+    def harmonics(self, model=None):
+        return np.array([[self.amplitude, self.omega, self.phase]])
+
+
+@dataclass(frozen=True)
+class ConstantMoment(Excitation):
+    """A constant moment per unit inertia [1/s^2] (a steady heeling moment, e.g. wind)."""
+
+    value: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "value", finite_float("value", self.value))
+
+    def harmonics(self, model=None):
+        return np.array([[self.value, 0.0, 0.5 * math.pi]])
+
+
+@dataclass(frozen=True)
+class WaveComponent:
+    """One regular wave component: amplitude ``h`` [m], frequency ``omega`` [rad/s], phase [rad]."""
+
+    amplitude: float
+    omega: float
+    phase: float = 0.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "amplitude", nonnegative_float("wave amplitude", self.amplitude))
+        object.__setattr__(self, "omega", positive_float("wave omega", self.omega))
+        object.__setattr__(self, "phase", finite_float("wave phase", self.phase))
+
+    @classmethod
+    def from_motor_speed(cls, motor_speed, amplitude, phase=0.0):
+        """A flap wave maker at motor speed ``N_m`` [rad/s] makes waves at ``2 N_m`` (SPEC 4)."""
+        return cls(amplitude, 2.0 * positive_float("motor_speed", motor_speed), phase)
+
+    @property
+    def wavelength(self) -> float:
+        """Deep-water wavelength ``2 pi g / omega^2`` [m]."""
+        return 2.0 * math.pi * G_STANDARD / self.omega**2
+
+
+def _wave_factor(alpha0, omega_n, model, g):
+    if omega_n is None:
+        if model is None:
+            raise ValueError("a wave excitation needs omega_n: pass omega_n= or evaluate it with a model")
+        omega_n = model.omega_n
+    return alpha0 * omega_n**2 / (2.0 * g)
+
+
+@dataclass(frozen=True)
+class WaveExcitation(Excitation):
+    """Multi-frequency wave-slope model of a model in a tank (SPEC 4).
+
+    ``xi = alpha0 omega_n^2 / (2 g) sum_i h_i Omega_i^2 cos(Omega_i t + eps_i)``.
+
+    Parameters
+    ----------
+    components : sequence of WaveComponent
+    alpha0 : float
+        Effective wave-slope coefficient [1].
+    omega_n : float, optional
+        Natural frequency [rad/s]; None takes the simulated model's.
+    g : float
+        Gravity [m/s^2].
+    """
+
+    components: tuple
+    alpha0: float = 1.0
+    omega_n: float | None = None
+    g: float = G_STANDARD
+
+    def __post_init__(self):
+        comps = tuple(self.components)
+        if not comps or not all(isinstance(c, WaveComponent) for c in comps):
+            raise TypeError("components must be a non-empty sequence of sr.WaveComponent")
+        object.__setattr__(self, "components", comps)
+        object.__setattr__(self, "alpha0", finite_float("alpha0", self.alpha0))
+        if self.omega_n is not None:
+            object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
+        object.__setattr__(self, "g", positive_float("g", self.g))
+
+    def harmonics(self, model=None):
+        fac = _wave_factor(self.alpha0, self.omega_n, model, self.g)
+        return np.array([[fac * c.amplitude * c.omega**2, c.omega, c.phase + 0.5 * math.pi] for c in self.components])
+
+
+@dataclass(frozen=True, eq=False)
+class TabulatedExcitation(Excitation):
+    """A measured moment per unit inertia, linearly interpolated (held constant outside the record).
+
+    Parameters
+    ----------
+    t : array_like
+        Strictly increasing times [s].
+    values : array_like
+        ``xi`` at those times [1/s^2].
+    """
+
+    t: np.ndarray
+    values: np.ndarray
+
+    def __post_init__(self):
+        t = finite_array("t", self.t, min_size=2)
+        v = finite_array("values", self.values, min_size=2)
+        if t.shape != v.shape:
+            raise ValueError(f"t and values need the same length, got {t.size} and {v.size}")
+        if np.any(np.diff(t) <= 0):
+            i = int(np.flatnonzero(np.diff(t) <= 0)[0])
+            raise ValueError(f"t must increase strictly; t[{i + 1}]={t[i + 1]} follows t[{i}]={t[i]}")
+        object.__setattr__(self, "t", t)
+        object.__setattr__(self, "values", v)
+
+    @classmethod
+    def from_wave_record(cls, t, eta, alpha0=1.0, omega_n=None, g=G_STANDARD):
+        """A wave-gauge record ``eta(t)`` [m] passed through the slope model.
+
+        Each Fourier component ``h cos(Omega t + eps)`` becomes ``alpha0 omega_n^2/(2g) h Omega^2 cos(...)``,
+        i.e. ``xi = -alpha0 omega_n^2/(2g) eta''``, computed spectrally on the uniform record.
+        ``omega_n`` is required here (the record is converted once).
+        """
+        t = finite_array("t", t, min_size=8)
+        eta = finite_array("eta", eta, min_size=8)
+        dt = np.diff(t)
+        if np.any(dt <= 0) or np.ptp(dt) > 1e-6 * dt.mean():
+            raise ValueError("from_wave_record needs uniformly sampled, increasing times; resample the record first")
+        fac = _wave_factor(finite_float("alpha0", alpha0), positive_float("omega_n", omega_n) if omega_n is not None else None, None, g)
+        spec = np.fft.rfft(eta - eta.mean())
+        w = 2.0 * math.pi * np.fft.rfftfreq(eta.size, dt.mean())
+        xi = np.fft.irfft(fac * w**2 * spec, n=eta.size)
+        return cls(t, xi)
+
+    def tables(self, model=None):
+        return [(self.t, self.values)]
+
+
+def _jonswap(w, hs, tp, gamma):
+    wp = 2.0 * math.pi / tp
+    pm = 5.0 / 16.0 * hs**2 * wp**4 * w**-5.0 * np.exp(-1.25 * (w / wp) ** -4.0)
+    if gamma == 1.0:
+        return pm
+    sigma = np.where(w <= wp, 0.07, 0.09)
+    peak = gamma ** np.exp(-((w - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+    return (1.0 - 0.287 * math.log(gamma)) * pm * peak
+
+
+@dataclass(frozen=True)
+class IrregularSea(Excitation):
+    """Irregular long-crested sea from a JONSWAP or Pierson-Moskowitz spectrum, random phases, seeded.
+
+    Wave components ``h_i = sqrt(2 S(w_i) dw)`` at frequencies jittered inside equal bins of
+    ``[0.5, 3] omega_p``, then the slope model of :class:`WaveExcitation`.
+
+    Parameters
+    ----------
+    hs : float
+        Significant wave height [m].
+    tp : float
+        Peak period [s].
+    spectrum : {"jonswap", "pm"}
+    gamma : float
+        JONSWAP peak enhancement [1] (ignored for "pm").
+    n_components : int
+    seed : int
+        Seed of the phases and frequency jitter.
+    alpha0, omega_n, g : as in :class:`WaveExcitation`.
+    """
+
+    hs: float
+    tp: float
+    spectrum: str = "jonswap"
+    gamma: float = 3.3
+    n_components: int = 200
+    seed: int = 0
+    alpha0: float = 1.0
+    omega_n: float | None = None
+    g: float = G_STANDARD
+
+    def __post_init__(self):
+        positive_float("hs", self.hs)
+        positive_float("tp", self.tp)
+        if self.spectrum not in ("jonswap", "pm"):
+            raise ValueError(f"spectrum must be 'jonswap' or 'pm', got {self.spectrum!r}")
+        if self.gamma < 1.0:
+            raise ValueError(f"gamma must be >= 1, got {self.gamma}")
+        if int(self.n_components) < 1:
+            raise ValueError(f"n_components must be at least 1, got {self.n_components}")
+
+    def components(self) -> tuple:
+        """The wave components drawn for this seed."""
+        rng = np.random.default_rng(self.seed)
+        wp = 2.0 * math.pi / self.tp
+        n = int(self.n_components)
+        edges = np.linspace(0.5 * wp, 3.0 * wp, n + 1)
+        dw = edges[1] - edges[0]
+        w = edges[:-1] + dw * rng.uniform(0.0, 1.0, n)
+        gamma = 1.0 if self.spectrum == "pm" else self.gamma
+        amp = np.sqrt(2.0 * _jonswap(w, self.hs, self.tp, gamma) * dw)
+        phase = rng.uniform(0.0, 2.0 * math.pi, n)
+        return tuple(WaveComponent(a, o, p) for a, o, p in zip(amp, w, phase))
+
+    def harmonics(self, model=None):
+        return WaveExcitation(self.components(), self.alpha0, self.omega_n, self.g).harmonics(model)

@@ -1,0 +1,266 @@
+"""Read measured or exported records (CSV with a header line) into :class:`xarray.Dataset`.
+
+Every check says in one sentence which file (and line) is wrong and how to fix it. Values come back in SI
+units, angles in radians (SPEC 2), on a ``time`` dimension with ``long_name`` and ``units`` on every variable.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import warnings
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from ._metadata import VARIABLES, attrs
+
+__all__ = ["read_record", "UNITS"]
+
+_D = math.pi / 180.0
+#: Units understood by :func:`read_record`: name -> (factor to SI, SI unit). Keys are compared without
+#: spaces and case-insensitively, so ``"N m"``, ``"Nm"`` and ``"n m"`` are the same unit.
+UNITS: dict[str, tuple[float, str]] = {
+    "rad": (1.0, "rad"), "deg": (_D, "rad"), "degree": (_D, "rad"), "degrees": (_D, "rad"),
+    "rad/s": (1.0, "rad/s"), "deg/s": (_D, "rad/s"),
+    "rad/s^2": (1.0, "rad/s^2"), "rad/s2": (1.0, "rad/s^2"), "deg/s^2": (_D, "rad/s^2"), "deg/s2": (_D, "rad/s^2"),
+    "s": (1.0, "s"), "ms": (1e-3, "s"), "min": (60.0, "s"),
+    "m": (1.0, "m"), "cm": (1e-2, "m"), "mm": (1e-3, "m"),
+    "m/s": (1.0, "m/s"), "m/s^2": (1.0, "m/s^2"), "m/s2": (1.0, "m/s^2"),
+    "nm": (1.0, "N m"), "knm": (1e3, "N m"), "n": (1.0, "N"), "kn": (1e3, "N"),
+    "hz": (1.0, "Hz"), "1": (1.0, "1"), "-": (1.0, "1"),
+}
+_MISSING = {"", "nan", "na", "n/a", "null", "none"}
+_NAN_POLICIES = ("raise", "drop", "interpolate")
+
+
+def _unit(path: Path, key: str, unit: str) -> tuple[float, str]:
+    try:
+        return UNITS[str(unit).replace(" ", "").lower()]
+    except KeyError:
+        known = ", ".join(sorted({"deg", "rad", "deg/s", "rad/s", "s", "ms", "m", "mm", "N m", "kN m", "N"}))
+        raise ValueError(
+            f"{path}: unit {unit!r} given for {key!r} is not known; use one of {known} (see shiproll.io.UNITS)"
+        ) from None
+
+
+def _read_lines(path: Path, delimiter: str | None) -> tuple[list[str], list[tuple[int, list[str]]]]:
+    """Return the header and the data rows ``(line number, fields)``; blank and ``#`` lines are skipped."""
+    if not path.exists():
+        raise FileNotFoundError(f"{path} does not exist; check the path (relative paths start at {Path.cwd()})")
+    if path.is_dir():
+        raise IsADirectoryError(f"{path} is a directory; pass the path of a CSV file inside it")
+    with path.open(newline="", encoding="utf-8-sig") as fh:
+        lines = [(n, s) for n, s in enumerate(fh.read().splitlines(), 1) if s.strip() and not s.lstrip().startswith("#")]
+    if not lines:
+        raise ValueError(f"{path} is empty; pass a CSV file with a header line and data lines")
+    head_no, head = lines[0]
+    if delimiter is None:
+        delimiter = next((d for d in (",", ";", "\t") if d in head), ",")
+    header = [h.strip() for h in next(csv.reader([head], delimiter=delimiter))]
+    if len(header) < 2:
+        raise ValueError(
+            f"{path} has only one column ({header[0]!r} on line {head_no}); a record needs a time column and at "
+            f"least one data column, separated by {delimiter!r} (pass delimiter= if the file uses another one)"
+        )
+    rows = []
+    for (n, _), fields in zip(lines[1:], csv.reader([s for _, s in lines[1:]], delimiter=delimiter)):
+        if len(fields) == len(header) + 1 and not fields[-1].strip():
+            fields = fields[:-1]  # trailing delimiter
+        if len(fields) != len(header):
+            raise ValueError(
+                f"{path}: line {n} has {len(fields)} values but the header has {len(header)} columns; "
+                f"fix or remove that line"
+            )
+        rows.append((n, fields))
+    if len(rows) < 2:
+        raise ValueError(f"{path} has {len(rows)} data line(s) below the header; a record needs at least two")
+    return header, rows
+
+
+def _column(path: Path, header: list[str], rows, name: str) -> np.ndarray:
+    j = header.index(name)
+    out = np.empty(len(rows))
+    for k, (n, fields) in enumerate(rows):
+        cell = fields[j].strip()
+        if cell.lower() in _MISSING:
+            out[k] = np.nan
+            continue
+        try:
+            out[k] = float(cell)
+        except ValueError:
+            raise ValueError(
+                f"{path}: line {n}, column {name!r} holds {cell!r}, which is not a number; correct the cell, "
+                f"or leave it empty to mark a missing value"
+            ) from None
+        if math.isinf(out[k]):
+            raise ValueError(f"{path}: line {n}, column {name!r} holds an infinite value; correct or empty the cell")
+    return out
+
+
+def read_record(
+    path,
+    columns: Mapping[str, str] | None = None,
+    units: Mapping[str, str] | None = None,
+    time: str = "time",
+    nan_policy: str = "raise",
+    resample: bool | float | None = None,
+    *,
+    sampling_rtol: float = 0.01,
+    delimiter: str | None = None,
+) -> xr.Dataset:
+    """Read a CSV record with a header line into a Dataset on a uniform ``time`` dimension.
+
+    Parameters
+    ----------
+    path : str or path-like
+        CSV file; the first line that is neither blank nor a ``#`` comment is the header.
+    columns : mapping, optional
+        Package variable name -> CSV column name, e.g. ``{"roll_angle": "phi"}``; only these columns are
+        read. ``None`` reads every column but the time column, each under its CSV name.
+    units : mapping, optional
+        CSV column name (or variable name) -> unit of the values in the file, e.g. ``{"phi": "deg"}``.
+        Values are converted to SI with angles in rad (:data:`UNITS` lists what is understood). A column
+        without an entry is taken as already in SI (``rad`` for angles).
+    time : str
+        Name of the time column (seconds unless ``units`` says e.g. ``"ms"``).
+    nan_policy : {"raise", "drop", "interpolate"}
+        What to do with empty or ``nan`` cells: raise, drop those lines, or interpolate linearly in time.
+    resample : bool or float, optional
+        ``None``: the sampling must be uniform within ``sampling_rtol`` (else an error says to pass
+        ``resample=True``); measured times are kept. ``True``: interpolate linearly onto a uniform grid with
+        the median interval. A float: onto a grid with that interval [s]. ``False``: keep the times unchecked.
+    sampling_rtol : float
+        Relative tolerance on each sampling interval against the median one.
+    delimiter : str, optional
+        Field separator; ``None`` picks ``,``, ``;`` or tab from the header line.
+
+    Returns
+    -------
+    xarray.Dataset
+        Dimension ``time`` [s]; one variable per column with ``units`` and ``long_name``; ``attrs`` hold
+        ``source`` (the file), ``sampling_interval`` [s], ``columns`` and ``resampled``.
+
+    Raises
+    ------
+    FileNotFoundError, ValueError
+        With one sentence naming the file, the line where relevant, and the fix.
+
+    Examples
+    --------
+    >>> ds = read_record("model_test_21337.csv", columns={"roll_angle": "phi"})  # doctest: +SKIP
+    >>> ds.roll_angle.attrs["units"]  # doctest: +SKIP
+    'rad'
+    """
+    path = Path(path)
+    if nan_policy not in _NAN_POLICIES:
+        raise ValueError(f"nan_policy must be one of {_NAN_POLICIES}, got {nan_policy!r}")
+    header, rows = _read_lines(path, delimiter)
+    units = dict(units or {})
+    if time not in header:
+        raise ValueError(f"{path} has no time column {time!r} (columns: {', '.join(header)}); pass time='...'")
+    if columns is None:
+        columns = {h: h for h in header if h != time}
+    columns = dict(columns)
+    if not columns:
+        raise ValueError(f"{path}: columns is empty; map at least one variable, e.g. {{'roll_angle': 'phi'}}")
+    for var, col in columns.items():
+        if col not in header:
+            raise ValueError(
+                f"{path} has no column {col!r} (asked for {var!r}); the columns are {', '.join(header)}"
+            )
+    lines = np.array([n for n, _ in rows])
+    tf, tunit = _unit(path, time, units.get(time, units.get("time", "s")))
+    if tunit != "s":
+        raise ValueError(f"{path}: unit {units.get(time)!r} for the time column is not a time; use 's' or 'ms'")
+    t = _column(path, header, rows, time) * tf
+    data = {var: _column(path, header, rows, col) for var, col in columns.items()}
+
+    bad_t = np.isnan(t)
+    if bad_t.any() and nan_policy != "drop":
+        raise ValueError(
+            f"{path}: the time column {time!r} is empty or nan at line {lines[bad_t][0]}; fill it, or pass "
+            f"nan_policy='drop' to drop such lines"
+        )
+    bad = bad_t.copy()
+    for var, col in columns.items():
+        nan = np.isnan(data[var])
+        if nan.all():
+            raise ValueError(f"{path}: column {col!r} holds no numbers; check the column name and the file")
+        if nan.any() and nan_policy == "raise":
+            raise ValueError(
+                f"{path}: column {col!r} has a missing value (nan) at line {lines[nan][0]}; fill it, or pass "
+                f"nan_policy='drop' or nan_policy='interpolate'"
+            )
+        if nan_policy == "drop":
+            bad |= nan
+    keep = ~bad
+    t, lines = t[keep], lines[keep]
+    data = {var: v[keep] for var, v in data.items()}
+    if t.size < 2:
+        raise ValueError(f"{path} keeps {t.size} line(s) after dropping missing values; a record needs two")
+    dt = np.diff(t)
+    if (dt <= 0).any():
+        i = int(np.flatnonzero(dt <= 0)[0]) + 1
+        raise ValueError(
+            f"{path}: time does not increase at line {lines[i]} ({t[i]:g} s after {t[i - 1]:g} s on line "
+            f"{lines[i - 1]}); sort the lines by time and remove duplicated times"
+        )
+    if nan_policy == "interpolate":
+        for var, v in data.items():
+            nan = np.isnan(v)
+            if nan.any():
+                data[var] = np.where(nan, np.interp(t, t[~nan], v[~nan]), v)
+
+    step = float(np.median(dt))
+    resampled = resample is not None and resample is not False
+    if resample is None:
+        dev = np.abs(dt - step) / step
+        if dev.max() > sampling_rtol:
+            i = int(np.argmax(dev > sampling_rtol)) + 1
+            raise ValueError(
+                f"{path}: the sampling is not uniform: the interval ending at line {lines[i]} is {dt[i - 1]:g} s "
+                f"against a median of {step:g} s (more than sampling_rtol={sampling_rtol:g} apart); pass "
+                f"resample=True to interpolate onto a uniform time grid"
+            )
+    elif resampled:
+        if resample is not True:
+            step = float(resample)
+            if not (math.isfinite(step) and step > 0):
+                raise ValueError(f"resample must be True, False, None or a positive interval in s, got {resample!r}")
+        n = int(math.floor((t[-1] - t[0]) / step * (1 + 1e-12))) + 1
+        grid = t[0] + step * np.arange(n)
+        data = {var: np.interp(grid, t, v) for var, v in data.items()}
+        t = grid
+
+    ds = xr.Dataset(coords={"time": ("time", t, attrs("time"))})
+    for var, col in columns.items():
+        given = units.get(var, units.get(col))
+        factor, si = _unit(path, col, given) if given is not None else (1.0, None)
+        if var in VARIABLES:
+            meta = attrs(var)
+            if si is not None and si != meta["units"]:
+                raise ValueError(
+                    f"{path}: unit {given!r} given for column {col!r} converts to {si!r}, but {var} is in "
+                    f"{meta['units']!r}; give a unit of that kind"
+                )
+            if given is None and meta["units"] == "rad" and np.nanmax(np.abs(data[var])) > 2 * math.pi:
+                warnings.warn(
+                    f"{path}: column {col!r} read as {var} reaches {np.nanmax(np.abs(data[var])):.3g} rad, which "
+                    f"looks like degrees; pass units={{{col!r}: 'deg'}} if it is in degrees",
+                    UserWarning,
+                    stacklevel=2,
+                )
+        else:
+            meta = {"long_name": f"column {col!r} of {path.name}", "units": si or "unknown"}
+        ds[var] = ("time", data[var] * factor, {**meta, "column": col})
+    ds.attrs.update(
+        source=str(path),
+        sampling_interval=step,
+        columns=", ".join(f"{v}={c}" for v, c in columns.items()),
+        nan_policy=nan_policy,
+        resampled=int(resampled),
+    )
+    return ds
