@@ -74,7 +74,7 @@ class ExponentialRestitution(RestitutionLaw):
     >>> import shiproll as sr
     >>> law = sr.ExponentialRestitution(-0.209, -0.0296)
     >>> round(float(law(1.0)), 4)
-    0.7895
+    0.7877
     """
 
     z1: float

@@ -86,7 +86,7 @@ class HarmonicMoment(Excitation):
     >>> import shiproll as sr
     >>> xi = sr.HarmonicMoment(2.0, 4.8)
     >>> round(float(xi(0.1)), 6)
-    0.92493
+    0.923558
     """
 
     amplitude: float

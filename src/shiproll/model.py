@@ -39,7 +39,7 @@ class GZCurve:
     >>> gz = np.array([0, 0.17, 0.33, 0.42, 0.40, 0.30, 0.15, -0.02])
     >>> curve = sr.GZCurve(ang, gz, scale=50.0)
     >>> round(float(np.degrees(curve.vanishing_angle)), 1)
-    68.8
+    68.9
     """
 
     angle: np.ndarray

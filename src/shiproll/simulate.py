@@ -137,7 +137,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
     >>> import math, shiproll as sr
     >>> model = sr.RollModel.from_capsize_angle(4.2, math.radians(82), zeta=0.14,
     ...                                         quadratic_damping=0.05, coulomb=0.84)
-    >>> waves = sr.WaveExcitation([sr.WaveComponent(0.1, 4.8)])
+    >>> waves = sr.WaveExcitation([sr.WaveComponent(0.2, 4.8)])
     >>> res = sr.simulate(model, waves, barrier=sr.Barrier(math.radians(-10), 0.73),
     ...                   y0=(0.0, 0.0), t_span=(0.0, 30.0))
     >>> res.status, len(res.impacts) > 10

@@ -47,7 +47,9 @@ def pack_barrier(barrier, random=True):
     """``(bar, speeds, values)`` arrays of the barrier; a zero row when there is none."""
     if barrier is None:
         return np.zeros(7), *(np.zeros(1), np.ones(1))
-    law = barrier.restitution if hasattr(barrier, "restitution") else barrier
+    from ..barrier import Barrier
+
+    law = barrier.restitution if isinstance(barrier, Barrier) else barrier
     kind, p0, p1, v, e = law.packed()
     scatter = float(getattr(law, "scatter", 0.0)) if random else 0.0
     seed = float(getattr(law, "seed", 0))
