@@ -125,6 +125,36 @@ class SimulationResult:
         return (f"SimulationResult(status={self.status}, message={self.message!r}, points={self.t.size}, "
                 f"impacts={len(self.impacts)}, sticks={len(self.sticks)})")
 
+    def summary(self, forcing_period=None) -> dict:
+        """Key figures of the run as plain numbers (angles in rad and deg, times in s).
+
+        ``forcing_period`` [s] gives impacts per forcing period; None leaves that out.
+        """
+        duration = float(self.t_end - self.t[0]) if self.t.size else 0.0
+        out = {
+            "status": self.status,
+            "message": self.message,
+            "duration_s": duration,
+            "max_roll_angle_rad": float(self.phi.max()),
+            "min_roll_angle_rad": float(self.phi.min()),
+            "max_roll_angle_deg": math.degrees(self.phi.max()),
+            "min_roll_angle_deg": math.degrees(self.phi.min()),
+            "max_roll_velocity_rad_s": float(np.abs(self.dphi).max()),
+            "impacts": int(len(self.impacts)),
+            "max_impact_speed_rad_s": float(-self.impacts["velocity_before"].min()) if len(self.impacts) else 0.0,
+            "stick_intervals": int(len(self.sticks)),
+            "stick_time_s": self.stick_time,
+            "capsized": self.capsized,
+            "capsize_time_s": None if not self.capsized else self.capsize_time,
+            "steps_accepted": self.n_accepted,
+            "steps_rejected": self.n_rejected,
+            "rhs_evaluations": self.nfev,
+        }
+        if forcing_period is not None and math.isfinite(forcing_period) and duration > 0:
+            out["forcing_period_s"] = float(forcing_period)
+            out["impacts_per_forcing_period"] = len(self.impacts) * forcing_period / duration
+        return out
+
     # ---------------------------------------------------------------- xarray / NetCDF
     def to_xarray(self):
         """An ``xarray.Dataset`` with CF ``units``/``long_name`` on every variable.

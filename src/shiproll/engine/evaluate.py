@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .physics import free_force, restitution, excitation, restoring, mean_restitution, DYN
+from .physics import B3, C1, MF, QA, excitation, free_force, mean_restitution, restitution, restoring
 
 _JIT = dict(cache=True, nogil=True)
 
@@ -37,17 +37,16 @@ def _restitution_loop(v, sys, random, start):
 @njit(**_JIT)
 def _acceleration_loop(t, phi, v, sys):
     """Acceleration with Filippov's choice at ``v = 0``: zero inside the stick band."""
-    d = sys[DYN]
     out = np.empty_like(t)
     for i in range(t.size):
         f = free_force(t[i], phi[i], sys)
         if v[i] != 0.0:
             s = 1.0 if v[i] > 0 else -1.0
-            out[i] = f - (d[0] * v[i] + d[1] * s * v[i] * v[i] + d[2] * v[i] ** 3 + d[3] * s)
-        elif abs(f) <= d[3]:
+            out[i] = f - (sys[C1] * v[i] + sys[QA] * s * v[i] * v[i] + sys[B3] * v[i] ** 3 + sys[MF] * s)
+        elif abs(f) <= sys[MF]:
             out[i] = 0.0
         else:
-            out[i] = f - d[3] * (1.0 if f > 0 else -1.0)
+            out[i] = f - sys[MF] * (1.0 if f > 0 else -1.0)
     return out
 
 
@@ -56,20 +55,10 @@ def _flat(x):
 
 
 def _sys(model=None, excitation=None, law=None, random=False):
-    """A ``sys`` tuple with only the parts asked for filled in."""
-    from .pack import pack_barrier, pack_excitation, pack_restoring
+    """A parameter vector with only the parts asked for filled in."""
+    from .pack import pack_system
 
-    z = np.zeros(1)
-    if model is not None:
-        poly, rx, rc, meta = pack_restoring(model)
-    else:
-        poly, rx, rc, meta = np.zeros(2), np.zeros(2), np.zeros((4, 1)), np.zeros(6)
-    if excitation is not None:
-        (harm, tab_t, tab_v, off), _, _ = pack_excitation(excitation, model)
-    else:
-        harm, tab_t, tab_v, off = np.zeros((0, 3)), z, z, np.zeros(1, np.int64)
-    bar, bv, be = pack_barrier(law, random=random)
-    return (np.zeros(4), poly, rx, rc, meta, harm, tab_t, tab_v, off, bar, bv, be)
+    return pack_system(model, excitation, law, random=random)[0]
 
 
 def _shape_like(out, x):

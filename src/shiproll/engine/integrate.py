@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from .events import dense_root, g_dense, refine
-from .physics import BAR, DYN, free_force, restitution, rhs, to_physical
+from .physics import HASBAR, MF, PHIB, free_force, restitution, rhs, to_physical
 from .rk import dense, error_norm, initial_step, step
 
 _JIT = dict(cache=True, nogil=True)
@@ -93,10 +93,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
     """
     k = np.empty((7, 2))
     k2 = np.empty((7, 2))
-    bar = sys[BAR]
-    has_bar = bar[0] != 0.0
-    phib = bar[1]
-    mf = sys[DYN][3]
+    has_bar = sys[HASBAR] != 0.0
+    phib = sys[PHIB]
+    mf = sys[MF]
 
     if dense_all:
         out = np.empty((1024, 3))

@@ -1,4 +1,7 @@
-"""Turn model, excitation and barrier objects into the array tuple the compiled engine reads."""
+"""Turn model, excitation and barrier objects into the parameter vector the compiled engine reads.
+
+The layout is documented in :mod:`shiproll.engine.physics`; this is the only place that writes it.
+"""
 
 from __future__ import annotations
 
@@ -6,63 +9,90 @@ import math
 
 import numpy as np
 
-_NO_SPLINE = (np.zeros(2), np.zeros((4, 1)))
+from . import physics as ph
 
 
-def pack_restoring(model):
-    """``(poly, x, c, meta)`` arrays of the restoring law."""
+def _restoring_parts(model):
+    """Header entries and data blocks of the restoring law."""
+    head = {}
     poly = model.polynomial()
     if poly is None:
         x, c, meta = model.restoring.packed()
-        return np.zeros(2), x, np.ascontiguousarray(c), meta
-    return np.ascontiguousarray(poly, dtype=np.float64), *_NO_SPLINE, np.zeros(6)
+        head.update({ph.RKIND: 1.0, ph.RSCALE: meta[1], ph.YL: meta[2], ph.SL: meta[3], ph.YR: meta[4],
+                     ph.SR: meta[5], ph.NSEG: c.shape[1]})
+        return head, [(ph.OX, np.asarray(x, float)), (ph.OC, np.asarray(c, float).ravel())], []
+    head[ph.NPOLY] = poly.size
+    return head, [(ph.OPOLY, poly)], []
 
 
-def pack_excitation(excitation, model):
-    """``(harm, tab_t, tab_v, tab_off)`` arrays and ``(time_varying, stuck_dt)``."""
+def excitation_arrays(excitation, model):
+    """``(harmonics (n, 3), tables [(t, v)], time_varying, stuck_dt)`` of an excitation."""
     if excitation is None:
-        harm = np.zeros((0, 3))
-        tables = []
+        harm, tables = np.zeros((0, 3)), []
     else:
-        harm = np.ascontiguousarray(np.asarray(excitation.harmonics(model), dtype=np.float64).reshape(-1, 3))
-        tables = excitation.tables(model)
-    if tables:
-        tab_t = np.ascontiguousarray(np.concatenate([np.asarray(t, float) for t, _ in tables]))
-        tab_v = np.ascontiguousarray(np.concatenate([np.asarray(v, float) for _, v in tables]))
-        off = np.cumsum([0] + [len(t) for t, _ in tables]).astype(np.int64)
-    else:
-        tab_t = np.zeros(1)
-        tab_v = np.zeros(1)
-        off = np.zeros(1, dtype=np.int64)
+        harm = np.asarray(excitation.harmonics(model), dtype=np.float64).reshape(-1, 3)
+        tables = [(np.asarray(t, float), np.asarray(v, float)) for t, v in excitation.tables(model)]
     moving = harm[:, 1] != 0.0
     time_varying = bool(np.any(moving & (harm[:, 0] != 0.0))) or bool(tables)
     dts = [2.0 * math.pi / harm[moving, 1].max() / 128.0] if np.any(moving) else []
-    for t, _ in tables:
-        dts.append(float(np.min(np.diff(t))))
-    stuck_dt = min(dts) if dts else math.inf
-    return (harm, tab_t, tab_v, off), time_varying, stuck_dt
+    dts += [float(np.min(np.diff(t))) for t, _ in tables]
+    return harm, tables, time_varying, (min(dts) if dts else math.inf)
 
 
-def pack_barrier(barrier, random=True):
-    """``(bar, speeds, values)`` arrays of the barrier; a zero row when there is none."""
-    if barrier is None:
-        return np.zeros(7), *(np.zeros(1), np.ones(1))
+def _law_parts(barrier, random):
     from ..barrier import Barrier
 
+    if barrier is None:
+        return {}, []
     law = barrier.restitution if isinstance(barrier, Barrier) else barrier
     kind, p0, p1, v, e = law.packed()
-    scatter = float(getattr(law, "scatter", 0.0)) if random else 0.0
-    seed = float(getattr(law, "seed", 0))
-    angle = float(getattr(barrier, "angle", 0.0))
-    bar = np.array([1.0, angle, kind, p0, p1, scatter, seed])
-    return bar, np.ascontiguousarray(v, dtype=np.float64), np.ascontiguousarray(e, dtype=np.float64)
+    head = {ph.HASBAR: 1.0 if isinstance(barrier, Barrier) else 0.0,
+            ph.PHIB: float(barrier.angle) if isinstance(barrier, Barrier) else 0.0,
+            ph.LAW: kind, ph.LP0: p0, ph.LP1: p1,
+            ph.SCATTER: float(getattr(law, "scatter", 0.0)) if random else 0.0,
+            ph.SEED: float(getattr(law, "seed", 0)), ph.NBTAB: len(v)}
+    return head, [(ph.OBTAB, np.concatenate([np.asarray(v, float), np.asarray(e, float)]))]
 
 
-def pack_system(model, excitation=None, barrier=None):
-    """The ``sys`` tuple of :mod:`shiproll.engine.physics` and ``(time_varying, stuck_dt)``."""
-    dyn = np.array([model.linear_damping, model.quadratic_damping, model.cubic_damping, model.coulomb])
-    poly, rx, rc, meta = pack_restoring(model)
-    (harm, tab_t, tab_v, off), time_varying, stuck_dt = pack_excitation(excitation, model)
-    bar, bv, be = pack_barrier(barrier)
-    sys = (dyn, poly, rx, rc, meta, harm, tab_t, tab_v, off, bar, bv, be)
-    return sys, time_varying, stuck_dt
+def assemble(head: dict, blocks: list, tables: list) -> np.ndarray:
+    """Lay the header and the data blocks out in one vector."""
+    parts = []
+    pos = ph.HEADER
+    header = np.zeros(ph.HEADER)
+    for key, value in head.items():
+        header[key] = value
+    for key, block in blocks:
+        header[key] = pos
+        parts.append(np.asarray(block, float).ravel())
+        pos += parts[-1].size
+    header[ph.NTAB] = len(tables)
+    header[ph.OTAB] = pos
+    starts = np.zeros(len(tables))
+    parts.append(starts)
+    pos += len(tables)
+    for j, (t, v) in enumerate(tables):
+        starts[j] = pos
+        parts.append(np.concatenate([[len(t)], t, v]))
+        pos += parts[-1].size
+    return np.ascontiguousarray(np.concatenate([header, *parts]))
+
+
+def pack_system(model=None, excitation=None, barrier=None, random=True):
+    """The parameter vector ``p`` of :mod:`shiproll.engine.physics` and ``(time_varying, stuck_dt)``.
+
+    Any of the three parts may be None (evaluating only a restoring law, an excitation or a law).
+    """
+    head, blocks = {}, []
+    if model is not None:
+        head.update({ph.C1: model.linear_damping, ph.QA: model.quadratic_damping,
+                     ph.B3: model.cubic_damping, ph.MF: model.coulomb})
+        h, b, _ = _restoring_parts(model)
+        head.update(h)
+        blocks += b
+    harm, tables, time_varying, stuck_dt = excitation_arrays(excitation, model)
+    head[ph.NHARM] = harm.shape[0]
+    blocks.append((ph.OHARM, harm))
+    h, b = _law_parts(barrier, random)
+    head.update(h)
+    blocks += b
+    return assemble(head, blocks, tables), time_varying, stuck_dt

@@ -5,21 +5,21 @@ elsewhere) calls these and nothing else for the physics, so a model is defined i
 
 For developers
 --------------
-A system is packed by :func:`shiproll.engine.pack.pack_system` into a tuple ``sys`` of contiguous
-arrays, indexed by the constants below:
+A system is packed by :func:`shiproll.engine.pack.pack_system` into ONE contiguous float64 vector
+``p`` (one array argument keeps the compiled calls cheap). Its header, at the indices named below:
 
-``DYN``      float64[4]: ``c1 = 2 zeta omega_n`` [1/s], ``a`` [1/rad], ``b3`` [s/rad^2], ``M_f`` [1/s^2]
-``RPOLY``    float64[m]: restoring coefficients by power, ``G = sum_k RPOLY[k] phi^k`` [1/s^2]
-``RX``       float64[n+1]: breakpoints of the tabulated restoring (monotone cubic) [rad]
-``RC``       float64[4, n]: its piecewise-cubic coefficients (scipy ``PPoly`` layout), per unit inertia
-``RMETA``    float64[6]: ``kind`` (0 polynomial, 1 table), scale, left value, left slope, right value,
-             right slope (linear extrapolation of the table)
-``HARM``     float64[h, 3]: harmonic terms ``amplitude sin(omega t + phase)`` [1/s^2, rad/s, rad]
-``TAB_T``, ``TAB_V`` float64: concatenated tabulated excitations (time [s], value [1/s^2]);
-``TAB_OFF``  int64[k+1]: start of each table in the concatenation
-``BAR``      float64[7]: has barrier, angle [rad], law kind (0 constant, 1 exponential, 2 table),
-             p0, p1, scatter (0: deterministic), seed
-``BTAB_V``, ``BTAB_E`` float64: the tabulated restitution law (impact speed [rad/s], e [1])
+``C1, QA, B3, MF``  ``2 zeta omega_n`` [1/s], ``a`` [1/rad], ``b3`` [s/rad^2], ``M_f`` [1/s^2]
+``RKIND``           restoring: 0 polynomial, 1 monotone-cubic table
+``RSCALE, YL, SL, YR, SR``  table scale, and value/slope at its two ends (linear extrapolation)
+``HASBAR, PHIB``    barrier present (1/0) and its angle [rad]
+``LAW, LP0, LP1``   restitution law: 0 constant ``e = LP0``; 1 ``exp(LP0 |v| + LP1 v^2)``; 2 table
+``SCATTER, SEED``   random scatter of e (0: deterministic) and its seed
+``NPOLY, OPOLY``    restoring coefficients by power, ``G = sum_k p[OPOLY + k] phi^k`` [1/s^2]
+``NSEG, OX, OC``    table breakpoints (NSEG + 1) and cubic coefficients (4 rows of NSEG, scipy PPoly order)
+``NHARM, OHARM``    harmonic rows ``(amplitude [1/s^2], omega [rad/s], phase [rad])``: ``a sin(w t + ph)``
+``NTAB, OTAB``      tabulated excitations: ``p[OTAB + j]`` is the start of table j, laid out as
+                    ``(n, t_0..t_{n-1}, v_0..v_{n-1})``; linear interpolation, ends held
+``NBTAB, OBTAB``    restitution table: speeds then e values
 """
 
 from __future__ import annotations
@@ -27,91 +27,106 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-DYN, RPOLY, RX, RC, RMETA, HARM, TAB_T, TAB_V, TAB_OFF, BAR, BTAB_V, BTAB_E = range(12)
+(C1, QA, B3, MF, RKIND, RSCALE, YL, SL, YR, SR, HASBAR, PHIB, LAW, LP0, LP1, SCATTER, SEED,
+ NPOLY, OPOLY, NSEG, OX, OC, NHARM, OHARM, NTAB, OTAB, NBTAB, OBTAB) = range(28)
+HEADER = 32
 
 _JIT = dict(cache=True, nogil=True)
 
 
 @njit(**_JIT)
-def restoring(phi, sys):
-    """Restoring moment per unit inertia ``G(phi)`` [1/s^2 * rad]."""
-    meta = sys[RMETA]
-    if meta[0] == 0.0:
-        c = sys[RPOLY]
-        acc = 0.0
-        for k in range(c.shape[0] - 1, -1, -1):
-            acc = acc * phi + c[k]
-        return acc
-    x = sys[RX]
-    if phi <= x[0]:
-        return meta[2] + meta[3] * (phi - x[0])
-    if phi >= x[x.shape[0] - 1]:
-        return meta[4] + meta[5] * (phi - x[x.shape[0] - 1])
-    i = np.searchsorted(x, phi, side="right") - 1
-    cc = sys[RC]
-    dx = phi - x[i]
-    return meta[1] * (((cc[0, i] * dx + cc[1, i]) * dx + cc[2, i]) * dx + cc[3, i])
-
-
-@njit(**_JIT)
-def restoring_slope(phi, sys):
-    """Derivative ``dG/dphi`` [1/s^2]."""
-    meta = sys[RMETA]
-    if meta[0] == 0.0:
-        c = sys[RPOLY]
-        acc = 0.0
-        for k in range(c.shape[0] - 1, 0, -1):
-            acc = acc * phi + k * c[k]
-        return acc
-    x = sys[RX]
-    if phi <= x[0]:
-        return meta[3]
-    if phi >= x[x.shape[0] - 1]:
-        return meta[5]
-    i = np.searchsorted(x, phi, side="right") - 1
-    cc = sys[RC]
-    dx = phi - x[i]
-    return meta[1] * ((3.0 * cc[0, i] * dx + 2.0 * cc[1, i]) * dx + cc[2, i])
-
-
-@njit(**_JIT)
-def excitation(t, sys):
-    """Excitation per unit inertia ``xi(t)`` [1/s^2]: harmonic terms plus tables (linear, ends held)."""
-    h = sys[HARM]
-    acc = 0.0
-    for j in range(h.shape[0]):
-        acc += h[j, 0] * np.sin(h[j, 1] * t + h[j, 2])
-    off = sys[TAB_OFF]
-    tt = sys[TAB_T]
-    vv = sys[TAB_V]
-    for j in range(off.shape[0] - 1):
-        lo = off[j]
-        hi = off[j + 1]
-        if t <= tt[lo]:
-            acc += vv[lo]
-        elif t >= tt[hi - 1]:
-            acc += vv[hi - 1]
+def _bracket(p, start, n, x):
+    """Index i with p[start + i] <= x < p[start + i + 1], for 0 <= i <= n - 2 (binary search)."""
+    lo = 0
+    hi = n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if p[start + mid] <= x:
+            lo = mid
         else:
-            i = lo + np.searchsorted(tt[lo:hi], t, side="right") - 1
-            w = (t - tt[i]) / (tt[i + 1] - tt[i])
-            acc += (1.0 - w) * vv[i] + w * vv[i + 1]
+            hi = mid
+    return lo
+
+
+@njit(**_JIT)
+def restoring(phi, p):
+    """Restoring moment per unit inertia ``G(phi)`` [1/s^2 * rad]."""
+    if p[RKIND] == 0.0:
+        o = int(p[OPOLY])
+        acc = 0.0
+        for k in range(int(p[NPOLY]) - 1, -1, -1):
+            acc = acc * phi + p[o + k]
+        return acc
+    n = int(p[NSEG])
+    ox = int(p[OX])
+    if phi <= p[ox]:
+        return p[YL] + p[SL] * (phi - p[ox])
+    if phi >= p[ox + n]:
+        return p[YR] + p[SR] * (phi - p[ox + n])
+    i = _bracket(p, ox, n + 1, phi)
+    oc = int(p[OC])
+    dx = phi - p[ox + i]
+    return p[RSCALE] * (((p[oc + i] * dx + p[oc + n + i]) * dx + p[oc + 2 * n + i]) * dx + p[oc + 3 * n + i])
+
+
+@njit(**_JIT)
+def restoring_slope(phi, p):
+    """Derivative ``dG/dphi`` [1/s^2]."""
+    if p[RKIND] == 0.0:
+        o = int(p[OPOLY])
+        acc = 0.0
+        for k in range(int(p[NPOLY]) - 1, 0, -1):
+            acc = acc * phi + k * p[o + k]
+        return acc
+    n = int(p[NSEG])
+    ox = int(p[OX])
+    if phi <= p[ox]:
+        return p[SL]
+    if phi >= p[ox + n]:
+        return p[SR]
+    i = _bracket(p, ox, n + 1, phi)
+    oc = int(p[OC])
+    dx = phi - p[ox + i]
+    return p[RSCALE] * ((3.0 * p[oc + i] * dx + 2.0 * p[oc + n + i]) * dx + p[oc + 2 * n + i])
+
+
+@njit(**_JIT)
+def excitation(t, p):
+    """Excitation per unit inertia ``xi(t)`` [1/s^2]: harmonic terms plus tables."""
+    acc = 0.0
+    o = int(p[OHARM])
+    for j in range(int(p[NHARM])):
+        acc += p[o + 3 * j] * np.sin(p[o + 3 * j + 1] * t + p[o + 3 * j + 2])
+    ot = int(p[OTAB])
+    for j in range(int(p[NTAB])):
+        s = int(p[ot + j])
+        n = int(p[s])
+        tt = s + 1
+        vv = s + 1 + n
+        if t <= p[tt]:
+            acc += p[vv]
+        elif t >= p[tt + n - 1]:
+            acc += p[vv + n - 1]
+        else:
+            i = _bracket(p, tt, n, t)
+            w = (t - p[tt + i]) / (p[tt + i + 1] - p[tt + i])
+            acc += (1.0 - w) * p[vv + i] + w * p[vv + i + 1]
     return acc
 
 
 @njit(**_JIT)
-def acceleration(t, phi, v, s, sys):
+def acceleration(t, phi, v, s, p):
     """Roll acceleration on the smooth branch ``s = sgn(phi')`` (+1 or -1) [1/s^2].
 
     On a branch the set-valued terms are smooth: ``a v|v| = a s v^2`` and ``M_f sgn(v) = M_f s``.
     """
-    d = sys[DYN]
-    return excitation(t, sys) - restoring(phi, sys) - (d[0] * v + d[1] * s * v * v + d[2] * v * v * v + d[3] * s)
+    return excitation(t, p) - restoring(phi, p) - (p[C1] * v + p[QA] * s * v * v + p[B3] * v * v * v + p[MF] * s)
 
 
 @njit(**_JIT)
-def free_force(t, phi, sys):
+def free_force(t, phi, p):
     """``xi(t) - G(phi)``: the acceleration at rest, before friction [1/s^2]."""
-    return excitation(t, sys) - restoring(phi, sys)
+    return excitation(t, p) - restoring(phi, p)
 
 
 # --- random numbers: counter based, so impact k of a trajectory draws the same number however it is run
@@ -141,39 +156,37 @@ def normal(seed, counter):
 
 
 @njit(**_JIT)
-def mean_restitution(speed, sys):
+def mean_restitution(speed, p):
     """The deterministic law ``e(|v|)`` of the barrier [1]."""
-    b = sys[BAR]
-    kind = b[2]
+    kind = p[LAW]
     if kind == 0.0:
-        return b[3]
+        return p[LP0]
     if kind == 1.0:
-        return np.exp(b[3] * speed + b[4] * speed * speed)
-    vv = sys[BTAB_V]
-    ee = sys[BTAB_E]
-    n = vv.shape[0]
-    if speed <= vv[0]:
-        return ee[0]
-    if speed >= vv[n - 1]:
-        return ee[n - 1]
-    i = np.searchsorted(vv, speed, side="right") - 1
-    w = (speed - vv[i]) / (vv[i + 1] - vv[i])
-    return (1.0 - w) * ee[i] + w * ee[i + 1]
+        return np.exp(p[LP0] * speed + p[LP1] * speed * speed)
+    n = int(p[NBTAB])
+    vv = int(p[OBTAB])
+    ee = vv + n
+    if speed <= p[vv]:
+        return p[ee]
+    if speed >= p[vv + n - 1]:
+        return p[ee + n - 1]
+    i = _bracket(p, vv, n, speed)
+    w = (speed - p[vv + i]) / (p[vv + i + 1] - p[vv + i])
+    return (1.0 - w) * p[ee + i] + w * p[ee + i + 1]
 
 
 @njit(**_JIT)
-def restitution(speed, index, sys):
+def restitution(speed, index, p):
     """Coefficient of restitution of impact number ``index`` at impact speed ``speed`` [1].
 
     With a scatter, ``e`` is the law plus a normal deviate of that standard deviation, redrawn
     (up to 32 times) until it lies in [0, 1] and clipped after that.
     """
-    b = sys[BAR]
-    e = mean_restitution(speed, sys)
-    if b[5] > 0.0:
-        seed = np.int64(b[6])
+    e = mean_restitution(speed, p)
+    if p[SCATTER] > 0.0:
+        seed = np.int64(p[SEED])
         for attempt in range(32):
-            trial = e + b[5] * normal(seed, index * 32 + attempt)
+            trial = e + p[SCATTER] * normal(seed, index * 32 + attempt)
             if 0.0 <= trial <= 1.0:
                 return trial
         return min(max(e, 0.0), 1.0)
@@ -181,7 +194,7 @@ def restitution(speed, index, sys):
 
 
 @njit(**_JIT)
-def rhs(form, t, y0, y1, br0, br1, sys, kk, phib):
+def rhs(form, t, y0, y1, br0, br1, p, kk, phib):
     """Right-hand side of the integrated system on a smooth branch.
 
     ``form`` 0: physical state ``(phi, phi')``, branch ``br0 = sgn(phi')``.
@@ -189,11 +202,11 @@ def rhs(form, t, y0, y1, br0, br1, sys, kk, phib):
     ``kk = (1 - e)/(1 + e)``; ``phi = |S| + phi_b``.
     """
     if form == 0:
-        return y1, acceleration(t, y0, y1, br0, sys)
+        return y1, acceleration(t, y0, y1, br0, p)
     q = br0 * br1
     phi = br0 * y0 + phib
     dphi = br0 * (1.0 - kk * q) * y1
-    f = acceleration(t, phi, dphi, q, sys)
+    f = acceleration(t, phi, dphi, q, p)
     return (1.0 - kk * q) * y1, br0 * (1.0 + kk * q) / (1.0 - kk * kk) * f
 
 
