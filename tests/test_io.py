@@ -66,7 +66,8 @@ def test_comments_blank_lines_and_trailing_delimiter(tmp_path):
 def test_nan_policies(tmp_path):
     text = "time,phi\n0,0.0\n1,\n2,0.2\n3,nan\n4,0.4\n"
     path = write(tmp_path, text)
-    with pytest.raises(ValueError, match=r"rec\.csv: column 'phi' has a missing value \(nan\) at line 3; .*nan_policy='drop'"):
+    msg = r"rec\.csv: column 'phi' has a missing value \(nan\) at line 3; .*nan_policy='drop'"
+    with pytest.raises(ValueError, match=msg):
         read_record(path, columns={"roll_angle": "phi"})
     dropped = read_record(path, columns={"roll_angle": "phi"}, nan_policy="drop", resample=False)
     np.testing.assert_allclose(dropped.time.values, [0, 2, 4])
@@ -79,7 +80,8 @@ def test_nan_policies(tmp_path):
 def test_non_uniform_sampling_needs_resample(tmp_path):
     text = "time,phi\n0,0\n0.1,1\n0.2,2\n0.35,3.5\n0.4,4\n"
     path = write(tmp_path, text)
-    with pytest.raises(ValueError, match=r"rec\.csv: the sampling is not uniform: the interval ending at line 5 .*pass resample=True"):
+    msg = r"rec\.csv: the sampling is not uniform: the interval ending at line 5 .*pass resample=True"
+    with pytest.raises(ValueError, match=msg):
         read_record(path, columns={"roll_angle": "phi"})
     ds = read_record(path, columns={"roll_angle": "phi"}, resample=True)
     np.testing.assert_allclose(ds.time.values, [0, 0.1, 0.2, 0.3, 0.4], atol=1e-12)
@@ -122,13 +124,15 @@ def test_header_only(tmp_path):
 
 
 def test_one_column(tmp_path):
-    with pytest.raises(ValueError, match=r"one\.csv has only one column \('time' on line 1\); a record needs a time column"):
+    msg = r"one\.csv has only one column \('time' on line 1\); a record needs a time column"
+    with pytest.raises(ValueError, match=msg):
         read_record(write(tmp_path, "time\n0\n1\n", "one.csv"))
 
 
 def test_non_monotonic_time(tmp_path):
     path = write(tmp_path, "time,phi\n0.0,0\n0.1,0\n0.2,0\n0.15,0\n0.3,0\n", "mono.csv")
-    with pytest.raises(ValueError, match=r"mono\.csv: time does not increase at line 5 \(0\.15 s after 0\.2 s on line 4\); sort"):
+    msg = r"mono\.csv: time does not increase at line 5 \(0\.15 s after 0\.2 s on line 4\); sort"
+    with pytest.raises(ValueError, match=msg):
         read_record(path)
 
 
@@ -140,7 +144,8 @@ def test_duplicated_time(tmp_path):
 
 def test_text_in_a_number_column(tmp_path):
     path = write(tmp_path, "time,phi\n0.0,0.1\n0.1,0.2\n0.2,oops\n", "text.csv")
-    with pytest.raises(ValueError, match=r"text\.csv: line 4, column 'phi' holds 'oops', which is not a number; correct the cell"):
+    msg = r"text\.csv: line 4, column 'phi' holds 'oops', which is not a number; correct the cell"
+    with pytest.raises(ValueError, match=msg):
         read_record(path, columns={"roll_angle": "phi"})
 
 
@@ -152,7 +157,8 @@ def test_ragged_line(tmp_path):
 
 def test_unknown_column_and_time(tmp_path):
     path = write(tmp_path, "time,phi\n0,0\n1,0\n", "c.csv")
-    with pytest.raises(ValueError, match=r"c\.csv has no column 'roll' \(asked for 'roll_angle'\); the columns are time, phi"):
+    msg = r"c\.csv has no column 'roll' \(asked for 'roll_angle'\); the columns are time, phi"
+    with pytest.raises(ValueError, match=msg):
         read_record(path, columns={"roll_angle": "roll"})
     with pytest.raises(ValueError, match=r"c\.csv has no time column 't'.*pass time="):
         read_record(path, time="t")
@@ -162,7 +168,8 @@ def test_bad_units(tmp_path):
     path = write(tmp_path, "time,phi\n0,0\n1,0\n", "u.csv")
     with pytest.raises(ValueError, match=r"u\.csv: unit 'furlong' given for 'phi' is not known; use one of"):
         read_record(path, units={"phi": "furlong"})
-    with pytest.raises(ValueError, match=r"u\.csv: unit 'mm' given for column 'phi' converts to 'm', but roll_angle is in 'rad'"):
+    msg = r"u\.csv: unit 'mm' given for column 'phi' converts to 'm', but roll_angle is in 'rad'"
+    with pytest.raises(ValueError, match=msg):
         read_record(path, columns={"roll_angle": "phi"}, units={"phi": "mm"})
 
 
@@ -171,3 +178,25 @@ def test_nan_in_time(tmp_path):
     with pytest.raises(ValueError, match=r"nt\.csv: the time column 'time' is empty or nan at line 3"):
         read_record(path)
     assert read_record(path, nan_policy="drop", resample=False).time.size == 3
+
+
+def test_duplicated_header_and_binary_file(tmp_path):
+    with pytest.raises(ValueError, match=r"d\.csv: the header on line 1 names 'phi' twice"):
+        read_record(write(tmp_path, "time,phi,phi\n0,1,2\n1,2,3\n", "d.csv"))
+    path = tmp_path / "b.csv"
+    path.write_bytes(b"time,phi\n0,\xff\xfe\n")
+    with pytest.raises(ValueError, match=r"b\.csv is not a UTF-8 text file; export the record as a UTF-8 CSV"):
+        read_record(path)
+
+
+def test_time_is_not_a_variable(tmp_path):
+    path = write(tmp_path, "t,time\n0,0\n1,1\n", "tv.csv")
+    with pytest.raises(ValueError, match=r"tv\.csv: 'time' is the dimension of the record, not a variable"):
+        read_record(path, time="t")
+
+
+def test_units_for_an_unknown_name_are_not_swallowed(tmp_path):
+    path = write(tmp_path, "time,phi,x\n0,0,0\n1,0,0\n", "s.csv")
+    msg = r"s\.csv: units names 'phy', which is neither a column read nor a variable \(read: time, phi\); correct"
+    with pytest.raises(ValueError, match=msg):
+        read_record(path, columns={"roll_angle": "phi"}, units={"phy": "deg"})

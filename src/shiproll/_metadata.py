@@ -45,7 +45,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
     # portraits, sections and steady state (shiproll.analysis)
     "half_cycle": ("half-cycle number", "1"),
     "half_cycle_side": ("side of the half cycle: +1 above the centre, -1 below", "1"),
-    "roll_amplitude": ("roll amplitude of the half cycle, from the centre", "rad"),
+    "roll_amplitude": ("roll amplitude", "rad"),
     "amplitude_time": ("time of the largest excursion in the half cycle", "s"),
     "peak_velocity": ("largest roll velocity magnitude in the half cycle", "rad/s"),
     "section": ("stroboscopic sample number", "1"),

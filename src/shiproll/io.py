@@ -52,14 +52,22 @@ def _read_lines(path: Path, delimiter: str | None) -> tuple[list[str], list[tupl
         raise FileNotFoundError(f"{path} does not exist; check the path (relative paths start at {Path.cwd()})")
     if path.is_dir():
         raise IsADirectoryError(f"{path} is a directory; pass the path of a CSV file inside it")
-    with path.open(newline="", encoding="utf-8-sig") as fh:
-        lines = [(n, s) for n, s in enumerate(fh.read().splitlines(), 1) if s.strip() and not s.lstrip().startswith("#")]
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError:
+        raise ValueError(f"{path} is not a UTF-8 text file; export the record as a UTF-8 CSV file") from None
+    lines = [(n, s) for n, s in enumerate(text.splitlines(), 1) if s.strip() and not s.lstrip().startswith("#")]
     if not lines:
         raise ValueError(f"{path} is empty; pass a CSV file with a header line and data lines")
     head_no, head = lines[0]
     if delimiter is None:
         delimiter = next((d for d in (",", ";", "\t") if d in head), ",")
     header = [h.strip() for h in next(csv.reader([head], delimiter=delimiter))]
+    twice = sorted({h for h in header if header.count(h) > 1})
+    if twice:
+        raise ValueError(
+            f"{path}: the header on line {head_no} names {twice[0]!r} twice; give each column its own name"
+        )
     if len(header) < 2:
         raise ValueError(
             f"{path} has only one column ({header[0]!r} on line {head_no}); a record needs a time column and at "
@@ -171,10 +179,22 @@ def read_record(
             raise ValueError(
                 f"{path} has no column {col!r} (asked for {var!r}); the columns are {', '.join(header)}"
             )
+    known = {time, "time", *columns, *columns.values()}
+    stray = [k for k in units if k not in known]
+    if stray:
+        raise ValueError(
+            f"{path}: units names {stray[0]!r}, which is neither a column read nor a variable (read: {time}, "
+            f"{', '.join(columns.values())}); correct the name or remove it from units"
+        )
     lines = np.array([n for n, _ in rows])
-    tf, tunit = _unit(path, time, units.get(time, units.get("time", "s")))
+    if "time" in columns:
+        raise ValueError(
+            f"{path}: 'time' is the dimension of the record, not a variable; name the time column with time="
+        )
+    time_unit = units.get(time, units.get("time", "s"))
+    tf, tunit = _unit(path, time, time_unit)
     if tunit != "s":
-        raise ValueError(f"{path}: unit {units.get(time)!r} for the time column is not a time; use 's' or 'ms'")
+        raise ValueError(f"{path}: unit {time_unit!r} for the time column {time!r} is not a time; use 's' or 'ms'")
     t = _column(path, header, rows, time) * tf
     data = {var: _column(path, header, rows, col) for var, col in columns.items()}
 

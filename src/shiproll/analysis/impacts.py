@@ -163,7 +163,9 @@ def detect_impacts(
     return ds
 
 
-def impacts_per_period(impact_times, period: float, t_start: float | None = None, t_end: float | None = None) -> xr.Dataset:
+def impacts_per_period(
+    impact_times, period: float, t_start: float | None = None, t_end: float | None = None
+) -> xr.Dataset:
     """Impacts counted per forcing period, and their mean number per period.
 
     Parameters
@@ -196,7 +198,10 @@ def impacts_per_period(impact_times, period: float, t_start: float | None = None
     t_end = times[-1] + 0.5 * period if t_end is None else finite_float("t_end", t_end)
     n = int(math.floor((t_end - t_start) / period + 1e-9))
     if n < 1:
-        raise ValueError(f"the span from t_start={t_start:g} s to t_end={t_end:g} s holds no whole period of {period:g} s")
+        raise ValueError(
+            f"the span from t_start={t_start:g} s to t_end={t_end:g} s holds no whole period of {period:g} s; "
+            f"widen the span"
+        )
     starts = t_start + period * np.arange(n)
     inside = times[(times >= t_start) & (times < t_start + n * period)]
     counts = np.bincount(((inside - t_start) // period).astype(int).clip(0, n - 1), minlength=n)
@@ -243,7 +248,10 @@ def impact_map(impact_times, velocity_before, period: float, t0: float = 0.0) ->
     period = positive_float("period", period)
     phase = 2.0 * math.pi * np.mod((times - finite_float("t0", t0)) / period, 1.0)
     return xr.Dataset(
-        {"impact_phase": ("impact", phase, attrs("impact_phase")), "velocity_before": ("impact", vel, attrs("velocity_before"))},
+        {
+            "impact_phase": ("impact", phase, attrs("impact_phase")),
+            "velocity_before": ("impact", vel, attrs("velocity_before")),
+        },
         coords={"impact": ("impact", np.arange(times.size), attrs("impact"))},
         attrs={"period": period, "t0": float(t0)},
     )

@@ -118,7 +118,11 @@ def amplitude_velocity(t, phi, dphi=None, *, centre: float = 0.0, hysteresis: fl
         side.append(int(filled[a]))
     return xr.Dataset(
         {
-            "roll_amplitude": ("half_cycle", np.asarray(amp, dtype=float), attrs("roll_amplitude")),
+            "roll_amplitude": (
+                "half_cycle",
+                np.asarray(amp, dtype=float),
+                {**attrs("roll_amplitude"), "long_name": "roll amplitude of the half cycle, from the centre"},
+            ),
             "amplitude_time": ("half_cycle", np.asarray(when, dtype=float), attrs("amplitude_time")),
             "peak_velocity": ("half_cycle", np.asarray(vel, dtype=float), attrs("peak_velocity")),
             "half_cycle_side": ("half_cycle", np.asarray(side, dtype=int), attrs("half_cycle_side")),

@@ -113,7 +113,9 @@ def steady_state(t, x, period: float, ncycles: int = 4, rtol: float = 0.01, *, a
     for j in range(n):
         seg_t, seg_x = t[edges[j]:edges[j + 1] + 1], x[edges[j]:edges[j + 1] + 1]
         if seg_t.size < 3:
-            raise ValueError(f"cycle {j} holds {seg_t.size} samples; sample at least a few points per period of {period:g} s")
+            raise ValueError(
+                f"cycle {j} holds {seg_t.size} samples; sample at least a few points per period of {period:g} s"
+            )
         amp[j] = 0.5 * (seg_x.max() - seg_x.min())
         mean[j] = np.trapezoid(seg_x, seg_t) / (seg_t[-1] - seg_t[0])
     amp_ref, mean_ref = amp[-ncycles:].mean(), mean[-ncycles:].mean()
