@@ -1,0 +1,141 @@
+"""The ``shiproll`` command line. Units: angles in degrees on the command line where an option says
+``-deg``, otherwise radians; times in s; frequencies in rad/s unless named Hz."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+
+app = typer.Typer(
+    help="Ship roll dynamics: impacts against a barrier, sticking, capsize, resonance. "
+    "Angles in rad unless an option ends in -deg; time in s; frequencies in rad/s.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_show_locals=False,
+)
+console = Console()
+
+
+def _fail(message: str) -> None:
+    console.print(f"[bold red]error:[/] {message}")
+    raise typer.Exit(code=2)
+
+
+def _examples_dir() -> Path:
+    return Path(__file__).parent / "examples"
+
+
+def write_run(scenario, result, out: Path) -> dict:
+    """Write ``result.nc``, ``summary.json`` and the PNG plots of one run into ``out``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from . import plotting
+
+    out.mkdir(parents=True, exist_ok=True)
+    result.to_netcdf(out / "result.nc")
+    omega = scenario.forcing_omega()
+    summary = {"case": out.name, "scenario": scenario.name, **result.summary(2 * math.pi / omega if math.isfinite(omega) else None)}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    fig = plotting.time_history(result, title=scenario.name or None)
+    fig.savefig(out / "time_history.png", dpi=150)
+    plt.close(fig)
+    fig = plotting.phase_portrait(result, title=scenario.name or None, skip=0.0)
+    fig.savefig(out / "phase_portrait.png", dpi=150)
+    plt.close(fig)
+    return summary
+
+
+def _summary_table(rows: list[dict]) -> Table:
+    table = Table(title="shiproll runs")
+    for col in ("case", "status", "min roll [deg]", "max roll [deg]", "impacts", "per period",
+                "stuck [s]", "capsize [s]"):
+        table.add_column(col, justify="right" if col != "case" else "left")
+    for s in rows:
+        table.add_row(
+            s["case"], str(s["status"]), f"{s['min_roll_angle_deg']:.2f}", f"{s['max_roll_angle_deg']:.2f}",
+            str(s["impacts"]), f"{s.get('impacts_per_forcing_period', float('nan')):.3f}",
+            f"{s['stick_time_s']:.3f}", "-" if not s["capsized"] else f"{s['capsize_time_s']:.3f}",
+        )
+    return table
+
+
+@app.command()
+def simulate(
+    scenario: Path = typer.Argument(..., help="scenario TOML file (angles in rad, or in deg where a key ends in _deg)"),
+    output: Path = typer.Option(Path("shiproll-out"), "-o", "--output", help="folder for result.nc, summary.json and PNGs"),
+    t_end: float = typer.Option(None, "--t-end", help="override the end time [s]"),
+):
+    """Simulate a scenario; write result.nc (NetCDF), summary.json and time-history / phase-portrait PNGs."""
+    from .scenario import Scenario, ScenarioError
+
+    try:
+        sc = Scenario.load(scenario)
+        if t_end is not None:
+            sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"t_end": t_end})})
+        with console.status(f"simulating {sc.name or scenario.name} ..."):
+            started = time.perf_counter()
+            result = sc.run()
+            elapsed = time.perf_counter() - started
+        summary = write_run(sc, result, output)
+    except (ScenarioError, ValueError, TypeError) as exc:
+        _fail(str(exc))
+    console.print(_summary_table([summary]))
+    console.print(f"{result.message}; {elapsed:.3f} s of computing. Results in [bold]{output}[/]")
+    if not result.success:
+        raise typer.Exit(code=1)
+
+
+@app.command()
+def demo(
+    output: Path = typer.Option(Path("shiproll-demo"), "-o", "--output", help="folder for the demo results"),
+):
+    """Run the tank set-up of the reference experiments (barrier at -40, -30, -20, -10 deg and none)."""
+    from .scenario import Scenario
+
+    files = sorted(_examples_dir().glob("*.toml"))
+    rows = []
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                  console=console) as progress:
+        task = progress.add_task("tank cases", total=len(files))
+        for f in files:
+            sc = Scenario.load(f)
+            progress.update(task, description=f"{sc.name:34s}")
+            rows.append(write_run(sc, sc.run(), output / f.stem))
+            progress.advance(task)
+    console.print(_summary_table(rows))
+    console.print(f"Results (result.nc, summary.json, PNGs per case) are in [bold]{output.resolve()}[/]")
+
+
+@app.command()
+def tank(
+    length: float = typer.Option(..., "--length", help="inside length of the tank L [m]"),
+    depth: float = typer.Option(..., "--depth", help="water depth H [m]"),
+    modes: int = typer.Option(3, "--modes", help="how many modes to list"),
+):
+    """Free-surface natural frequencies of a rectangular tank (SPEC 11), to place the wave-maker speed."""
+    from .tank import sloshing_frequency
+
+    try:
+        rows = [(m, sloshing_frequency(length, depth, m)) for m in range(1, max(modes, 1) + 1)]
+    except ValueError as exc:
+        _fail(str(exc))
+    table = Table(title=f"tank L = {length:g} m, H = {depth:g} m")
+    for col in ("mode", "omega [rad/s]", "f [Hz]", "period [s]", "wave-maker speed [rad/s]"):
+        table.add_column(col, justify="right")
+    for m, w in rows:
+        table.add_row(str(m), f"{w:.4f}", f"{w / (2 * math.pi):.4f}", f"{2 * math.pi / w:.4f}", f"{w / 2:.4f}")
+    console.print(table)
+
+
+def main():  # pragma: no cover
+    app()

@@ -1,0 +1,75 @@
+"""Plots for papers: time history with impacts and stick intervals, phase portrait.
+
+Each function takes ``ax=`` (a new figure is made when None) and returns the figure; none calls
+``show()``. Angles are drawn in degrees, as people read them; the data stay in radians.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _axes(ax, figsize=(7.0, 3.2)):
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+    return ax.figure, ax
+
+
+def time_history(result, ax=None, degrees=True, barrier=True, title=None):
+    """Roll angle against time, impacts marked, stick intervals shaded.
+
+    Parameters
+    ----------
+    result : SimulationResult
+    ax : matplotlib Axes, optional
+    degrees : bool
+        Draw angles in degrees (default) or radians.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = _axes(ax)
+    k = np.degrees(1.0) if degrees else 1.0
+    unit = "deg" if degrees else "rad"
+    ax.plot(result.t, k * result.phi, lw=0.9, color="C0", label="roll angle")
+    imp = result.impacts
+    if len(imp):
+        ax.plot(imp["time"], k * imp["angle"], "v", ms=3.5, color="C3", label=f"impacts ({len(imp)})")
+    labelled = set()
+    for s in result.sticks:
+        kind = str(s["kind"])
+        ax.axvspan(s["start"], s["end"], color="C2" if kind == "friction" else "C1", alpha=0.18, lw=0,
+                   label=None if kind in labelled else f"stuck ({kind})")
+        labelled.add(kind)
+    if barrier and result.barrier is not None:
+        ax.axhline(k * result.barrier.angle, color="k", lw=1.2, ls="--", label="barrier")
+    if result.capsized:
+        ax.axvline(result.capsize_time, color="C3", lw=1.0, ls=":", label="capsize")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel(f"roll angle [{unit}]")
+    ax.margins(x=0)
+    if title:
+        ax.set_title(title, loc="left", fontsize="medium")
+    ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize="small", frameon=False, ncols=4,
+              borderaxespad=0.1)
+    return fig
+
+
+def phase_portrait(result, ax=None, degrees=True, title=None, skip=0.0):
+    """Roll velocity against roll angle; ``skip`` drops the first seconds (the transient)."""
+    fig, ax = _axes(ax, figsize=(4.2, 3.6))
+    k = np.degrees(1.0) if degrees else 1.0
+    unit = "deg" if degrees else "rad"
+    keep = result.t >= result.t[0] + skip
+    ax.plot(k * result.phi[keep], k * result.dphi[keep], lw=0.7, color="C0")
+    if result.barrier is not None:
+        ax.axvline(k * result.barrier.angle, color="k", lw=1.2, ls="--", label="barrier")
+        ax.legend(loc="upper right", fontsize="small", frameon=False)
+    ax.set_xlabel(f"roll angle [{unit}]")
+    ax.set_ylabel(f"roll velocity [{unit}/s]")
+    if title:
+        ax.set_title(title)
+    return fig

@@ -1,0 +1,327 @@
+"""Scenario files: a TOML description of model, excitation, barrier and run, validated with pydantic.
+
+Angles in a scenario are in degrees where the key says ``_deg`` and in radians otherwise; unknown keys
+are refused. Errors name the file, the dotted path of the key and the fix.
+
+Example (``examples/tank_barrier_-20deg.toml``)::
+
+    name = "tank, barrier at -20 deg"
+    [model]
+    omega_n = 4.2
+    zeta = 0.14
+    quadratic_damping = 0.05
+    coulomb = 0.84
+    capsize_angle_deg = 82
+    [[excitation.waves.components]]
+    amplitude = 0.25
+    motor_speed = 2.4
+    [barrier]
+    angle_deg = -20
+    restitution = 0.73
+    [simulation]
+    t_end = 60.0
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .barrier import Barrier, ExponentialRestitution, RandomRestitution, TabulatedRestitution
+from .excitation import ConstantMoment, HarmonicMoment, IrregularSea, WaveComponent, WaveExcitation
+from .model import GZCurve, RollModel
+
+
+class ScenarioError(ValueError):
+    """A scenario file that cannot be used; the message says where and how to fix it."""
+
+
+class _Spec(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _one_of(values: dict, names: tuple, required: bool = True):
+    given = [n for n in names if values.get(n) is not None]
+    if len(given) > 1 or (required and not given):
+        raise ValueError(f"give exactly one of {', '.join(names)}; got {', '.join(given) or 'none'}")
+    return given[0] if given else None
+
+
+def _angle(values: dict, name: str, default=None):
+    rad, deg = values.get(name), values.get(f"{name}_deg")
+    if rad is not None and deg is not None:
+        raise ValueError(f"give {name} [rad] or {name}_deg [deg], not both")
+    if deg is not None:
+        return math.radians(deg)
+    return default if rad is None else rad
+
+
+class GZTableSpec(_Spec):
+    angle_deg: list[float] = Field(min_length=2, description="heel angles [deg]")
+    gz: list[float] = Field(min_length=2, description="righting arm [m]")
+    scale: float = Field(gt=0, description="displacement * g / inertia [1/(m s^2)]")
+
+
+class ModelSpec(_Spec):
+    omega_n: float = Field(gt=0, description="natural frequency [rad/s]")
+    zeta: float = Field(0.0, ge=0, description="linear damping ratio [1]")
+    quadratic_damping: float = Field(0.0, ge=0, description="a [1/rad]")
+    cubic_damping: float = Field(0.0, ge=0, description="b3 [s/rad^2]")
+    coulomb: float = Field(0.0, ge=0, description="M_f [1/s^2]")
+    capsize_angle: float | None = Field(None, gt=0, lt=math.pi, description="[rad]")
+    capsize_angle_deg: float | None = Field(None, gt=0, lt=180, description="[deg]")
+    restoring: dict[int, float] | None = Field(None, description="{power: coefficient} beyond omega_n^2 phi")
+    gz_table: GZTableSpec | None = None
+
+    @model_validator(mode="after")
+    def _restoring_kind(self):
+        _one_of(self.__dict__, ("capsize_angle", "capsize_angle_deg", "restoring", "gz_table"), required=False)
+        return self
+
+    def build(self) -> RollModel:
+        damping = dict(zeta=self.zeta, quadratic_damping=self.quadratic_damping,
+                       cubic_damping=self.cubic_damping, coulomb=self.coulomb)
+        phic = _angle(self.__dict__, "capsize_angle")
+        if phic is not None:
+            return RollModel.from_capsize_angle(self.omega_n, phic, **damping)
+        if self.gz_table is not None:
+            g = self.gz_table
+            return RollModel(self.omega_n, restoring=GZCurve(np.radians(g.angle_deg), g.gz, g.scale), **damping)
+        return RollModel(self.omega_n, restoring=self.restoring, **damping)
+
+
+class HarmonicSpec(_Spec):
+    amplitude: float = Field(description="moment per unit inertia [1/s^2]")
+    omega: float = Field(gt=0, description="[rad/s]")
+    phase: float | None = None
+    phase_deg: float | None = None
+
+    def build(self):
+        return HarmonicMoment(self.amplitude, self.omega, _angle(self.__dict__, "phase", 0.0))
+
+
+class WaveComponentSpec(_Spec):
+    amplitude: float = Field(ge=0, description="wave amplitude [m]")
+    omega: float | None = Field(None, gt=0, description="wave frequency [rad/s]")
+    motor_speed: float | None = Field(None, gt=0, description="flap wave-maker speed N_m [rad/s]; waves at 2 N_m")
+    phase: float | None = None
+    phase_deg: float | None = None
+
+    @model_validator(mode="after")
+    def _frequency(self):
+        _one_of(self.__dict__, ("omega", "motor_speed"))
+        return self
+
+    def build(self):
+        omega = self.omega if self.omega is not None else 2.0 * self.motor_speed
+        return WaveComponent(self.amplitude, omega, _angle(self.__dict__, "phase", 0.0))
+
+
+class WavesSpec(_Spec):
+    alpha0: float = Field(1.0, description="effective wave-slope coefficient [1]")
+    omega_n: float | None = Field(None, gt=0, description="[rad/s]; default: the model's")
+    components: list[WaveComponentSpec] = Field(min_length=1)
+
+    def build(self):
+        return WaveExcitation([c.build() for c in self.components], self.alpha0, self.omega_n)
+
+
+class IrregularSpec(_Spec):
+    hs: float = Field(gt=0, description="significant wave height [m]")
+    tp: float = Field(gt=0, description="peak period [s]")
+    spectrum: Literal["jonswap", "pm"] = "jonswap"
+    gamma: float = Field(3.3, ge=1)
+    n_components: int = Field(200, ge=1)
+    seed: int = Field(0, ge=0)
+    alpha0: float = 1.0
+
+    def build(self):
+        return IrregularSea(self.hs, self.tp, self.spectrum, self.gamma, self.n_components, self.seed, self.alpha0)
+
+
+class ExcitationSpec(_Spec):
+    constant: float | None = Field(None, description="constant moment per unit inertia [1/s^2]")
+    harmonic: list[HarmonicSpec] = []
+    waves: WavesSpec | None = None
+    irregular: IrregularSpec | None = None
+
+    def build(self):
+        terms = [h.build() for h in self.harmonic]
+        for part in (self.waves, self.irregular):
+            if part is not None:
+                terms.append(part.build())
+        if self.constant is not None:
+            terms.append(ConstantMoment(self.constant))
+        if not terms:
+            return None
+        out = terms[0]
+        for term in terms[1:]:
+            out = out + term
+        return out
+
+
+class LawSpec(_Spec):
+    law: Literal["exponential", "table"]
+    z1: float | None = Field(None, le=0, description="[s/rad]")
+    z2: float = Field(0.0, le=0, description="[s^2/rad^2]")
+    speed: list[float] | None = Field(None, description="impact speeds [rad/s]")
+    restitution: list[float] | None = None
+
+    def build(self):
+        if self.law == "exponential":
+            if self.z1 is None:
+                raise ValueError("the exponential law needs z1 [s/rad]")
+            return ExponentialRestitution(self.z1, self.z2)
+        if self.speed is None or self.restitution is None:
+            raise ValueError("the table law needs speed [rad/s] and restitution lists")
+        return TabulatedRestitution(self.speed, self.restitution)
+
+
+class BarrierSpec(_Spec):
+    angle: float | None = Field(None, description="[rad]")
+    angle_deg: float | None = Field(None, description="[deg]")
+    restitution: float | LawSpec = Field(0.73, description="constant e in [0, 1] or a law table")
+    scatter: float = Field(0.0, ge=0, description="standard deviation of a random e [1]")
+    seed: int = Field(0, ge=0)
+
+    @model_validator(mode="after")
+    def _angle_given(self):
+        _one_of(self.__dict__, ("angle", "angle_deg"))
+        if isinstance(self.restitution, float) and not 0 <= self.restitution <= 1:
+            raise ValueError(f"restitution={self.restitution} must lie in [0, 1]")
+        return self
+
+    def build(self):
+        law = self.restitution if isinstance(self.restitution, float) else self.restitution.build()
+        if self.scatter > 0:
+            law = RandomRestitution(law, self.scatter, self.seed)
+        return Barrier(_angle(self.__dict__, "angle"), law)
+
+
+class SimulationSpec(_Spec):
+    t_end: float = Field(gt=0, description="end time [s]")
+    t_start: float = Field(0.0, description="[s]")
+    initial_angle: float | None = None
+    initial_angle_deg: float | None = None
+    initial_velocity: float = Field(0.0, description="[rad/s]")
+    output_step: float | None = Field(None, gt=0, description="[s]; default every step and event")
+    rtol: float = Field(1e-8, gt=0)
+    atol: float = Field(1e-10, gt=0)
+    max_step: float = Field(math.inf, gt=0, description="[s]")
+    formulation: Literal["event", "ivanov", "zhuravlev"] = "event"
+    capsize_angle_deg: float | None = Field(None, gt=0, lt=180, description="user capsize threshold [deg]")
+    max_steps: int = Field(2_000_000, ge=1)
+
+    @model_validator(mode="after")
+    def _times(self):
+        if self.t_end <= self.t_start:
+            raise ValueError(f"t_end={self.t_end} must be after t_start={self.t_start}")
+        return self
+
+    def kwargs(self) -> dict:
+        phi0 = _angle(self.__dict__, "initial_angle", 0.0)
+        kw = dict(y0=(phi0, self.initial_velocity), t_span=(self.t_start, self.t_end), rtol=self.rtol,
+                  atol=self.atol, max_step=self.max_step, formulation=self.formulation, max_steps=self.max_steps)
+        if self.output_step is not None:
+            n = int(math.floor((self.t_end - self.t_start) / self.output_step + 1e-9)) + 1
+            kw["t_eval"] = self.t_start + self.output_step * np.arange(n)
+        if self.capsize_angle_deg is not None:
+            kw["capsize_angle"] = math.radians(self.capsize_angle_deg)
+        return kw
+
+
+class Scenario(_Spec):
+    """A whole scenario; ``Scenario.load(path)`` reads a TOML file, ``run()`` simulates it."""
+
+    name: str = ""
+    description: str = ""
+    model: ModelSpec
+    excitation: ExcitationSpec = ExcitationSpec()
+    barrier: BarrierSpec | None = None
+    simulation: SimulationSpec
+
+    @classmethod
+    def load(cls, path) -> "Scenario":
+        path = Path(path)
+        if not path.is_file():
+            raise ScenarioError(f"{path}: no such scenario file; give the path of a .toml file")
+        try:
+            data = tomllib.loads(path.read_text())
+        except tomllib.TOMLDecodeError as exc:
+            raise ScenarioError(f"{path}: not valid TOML ({exc}); fix the syntax at that place") from None
+        return cls.from_dict(data, source=str(path))
+
+    @classmethod
+    def from_dict(cls, data: dict, source: str = "scenario") -> "Scenario":
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            raise ScenarioError(_explain(exc, source)) from None
+
+    def build(self):
+        """``(model, excitation, barrier, simulate kwargs)``."""
+        return self.model.build(), self.excitation.build(), (self.barrier.build() if self.barrier else None), \
+            self.simulation.kwargs()
+
+    def run(self):
+        """Simulate the scenario; returns a :class:`~shiproll.SimulationResult`."""
+        from .simulate import simulate
+
+        model, excitation, barrier, kw = self.build()
+        return simulate(model, excitation, barrier=barrier, **kw)
+
+    def forcing_omega(self) -> float:
+        """Frequency of the largest harmonic term of the excitation [rad/s] (NaN if none)."""
+        model, exc, _, _ = self.build()
+        if exc is None:
+            return math.nan
+        h = exc.harmonics(model)
+        h = h[h[:, 1] > 0]
+        return float(h[np.argmax(np.abs(h[:, 0])), 1]) if len(h) else math.nan
+
+
+def _allowed(loc: tuple) -> list[str]:
+    cls = Scenario
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        field = cls.model_fields.get(part)
+        if field is None:
+            return []
+        ann = field.annotation
+        candidates = [a for a in getattr(ann, "__args__", (ann,)) if isinstance(a, type) and issubclass(a, BaseModel)]
+        inner = [a for arg in getattr(ann, "__args__", ()) for a in getattr(arg, "__args__", ())
+                 if isinstance(a, type) and issubclass(a, BaseModel)]
+        found = candidates or inner
+        if not found:
+            return []
+        cls = found[0]
+    return sorted(cls.model_fields)
+
+
+def _explain(exc: ValidationError, source: str) -> str:
+    lines = []
+    for err in exc.errors():
+        loc = tuple(err["loc"])
+        # pydantic reports a union's branches separately; keep the model branch of float | LawSpec
+        loc = tuple(p for p in loc if p not in ("float", "LawSpec"))
+        path = ".".join(str(p) for p in loc) or "(top level)"
+        if err["type"] == "extra_forbidden":
+            allowed = _allowed(loc)
+            hint = f"unknown key; allowed keys here are: {', '.join(allowed)}" if allowed else "unknown key; remove it"
+        elif err["type"] == "missing":
+            hint = "required key is missing; add it"
+        else:
+            hint = err["msg"].removeprefix("Value error, ")
+        lines.append(f"{source}: {path}: {hint}")
+    return "\n".join(dict.fromkeys(lines))
+
+
+def load_scenario(path) -> Scenario:
+    """Read and validate a scenario TOML file (see :class:`Scenario`)."""
+    return Scenario.load(path)
