@@ -176,3 +176,18 @@ def test_work_budget_stops_a_run_and_says_so():
     res = sr.simulate(model, sr.HarmonicMoment(0.1, 1.0), y0=(0.0, 0.0), t_span=(0, 1e4), max_steps=50)
     assert res.status == -2 and not res.success
     assert "max_steps=50" in res.message and res.t_end < 1e4
+
+
+def test_fixed_step_scheme_shows_its_fifth_order():
+    """A time-step study of the package's own integrator on a smooth case."""
+    model = sr.RollModel(1.0, zeta=0.1)
+    exc = sr.HarmonicMoment(0.2, 1.2)
+    t_end = 10.0
+    exact, _ = forced_linear(np.array([t_end]), 0.1, 0.0, 1.0, 0.1, 0.2, 1.2)
+    errs = []
+    for dt in (0.2, 0.1, 0.05):
+        res = sr.simulate(model, exc, y0=(0.1, 0.0), t_span=(0, t_end), fixed_step=dt)
+        errs.append(abs(res.phi[-1] - exact[0]))
+        assert res.n_accepted == round(t_end / dt)
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all((orders > 4.5) & (orders < 5.6)), orders

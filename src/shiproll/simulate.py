@@ -92,7 +92,7 @@ def _transform_constant(barrier, formulation):
 
 def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
              max_step=np.inf, formulation="event", capsize_angle=None, max_steps=2_000_000,
-             chatter_height=None) -> SimulationResult:
+             chatter_height=None, fixed_step=None) -> SimulationResult:
     """Simulate the roll of a ship, with impacts, sticking and capsize.
 
     Parameters
@@ -125,6 +125,9 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
         When the next bounce would rise less than this above the barrier [rad], the remaining
         geometric sequence of impacts is summed in closed form and the ship rests on the barrier.
         Default ``10 * atol``.
+    fixed_step : float, optional
+        Take steps of this size [s] without error control (events still cut steps), e.g. for
+        time-step convergence studies; None (default) is the adaptive scheme.
 
     Returns
     -------
@@ -158,6 +161,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
         chatter_height = 10.0 * atol
     chatter_height = positive_float("chatter_height", chatter_height)
 
+    fixed = 0.0 if fixed_step is None else positive_float("fixed_step", fixed_step)
     form, kk = 0, 0.0
     pre_impact = None
     if formulation != "event":
@@ -173,7 +177,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
     out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters = _eng.integrate(
         sys, form, kk, float(y0[0]), float(y0[1]), float(ts[0]), float(ts[1]), rtol, atol,
         max_step, te, dense_all, max_steps, float(cap_hi), float(cap_lo), chatter_height,
-        float(stuck_dt), time_varying)
+        float(stuck_dt), time_varying, fixed)
     impacts = imp[:n_imp]
     if pre_impact is not None:
         impacts = np.vstack([np.array([pre_impact]), impacts])

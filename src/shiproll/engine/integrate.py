@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from .events import dense_root, g_dense, refine
-from .physics import HASBAR, MF, PHIB, free_force, restitution, rhs, to_physical
+from .physics import HASBAR, MF, PHIB, QA, free_force, restitution, rhs, to_physical
 from .rk import dense, error_norm, initial_step, step
 
 _JIT = dict(cache=True, nogil=True)
@@ -84,9 +84,10 @@ def _release_time(sys, phi, mf, sgn, ta, tb):
 
 @njit(**_JIT)
 def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, dense_all,
-              max_work, cap_hi, cap_lo, chatter_height, stuck_dt, time_varying):
+              max_work, cap_hi, cap_lo, chatter_height, stuck_dt, time_varying, fixed_step):
     """Integrate one trajectory from ``t0`` to ``t1``.
 
+    ``fixed_step > 0`` turns error control off: every step has that size (events still cut steps).
     Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters)``; ``out`` rows are
     ``(t, phi, phi')``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
     ``(start, end, phi, kind)`` and ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
@@ -96,6 +97,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
     has_bar = sys[HASBAR] != 0.0
     phib = sys[PHIB]
     mf = sys[MF]
+    # velocity reversals matter where a term switches with sgn(phi') and where the monotone-angle
+    # argument of the barrier and capsize detection needs them; a smooth free-side run skips them
+    need_v = form == 1 or has_bar or mf != 0.0 or sys[QA] != 0.0 or np.isfinite(cap_hi) or np.isfinite(cap_lo)
 
     if dense_all:
         out = np.empty((1024, 3))
@@ -317,9 +321,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                 h = initial_step(form, t, y0, y1, k[0, 0], k[0, 1], br0, br1, sys, kk, phib,
                                  rtol, atol, max_step)
                 nfev += 1
-        hstep = min(h, max_step)
+        hstep = fixed_step if fixed_step > 0.0 else min(h, max_step)
         last = False
-        if t + hstep >= t1:
+        if t + hstep * (1.0 + 1e-9) >= t1:  # no sliver of a step left at the end
             hstep = t1 - t
             last = True
         z0, z1, e0, e1 = step(form, t, y0, y1, hstep, br0, br1, sys, kk, phib, k)
@@ -334,7 +338,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                 break
             continue
         err = error_norm(y0, y1, z0, z1, e0, e1, rtol, atol)
-        if err > 1.0:
+        if err > 1.0 and fixed_step <= 0.0:
             nrej += 1
             h = hstep * max(0.2, 0.9 * err ** -0.2)
             rejected = True
@@ -352,6 +356,8 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
         brv = br0 if form == 0 else br1
         th_prev = 0.0
         for th_s in (0.25, 0.5, 0.75, 1.0):
+            if not need_v:
+                break
             if th_s == 1.0:
                 gs = brv * z1
             else:
