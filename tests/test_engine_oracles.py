@@ -183,11 +183,11 @@ def test_fixed_step_scheme_shows_its_fifth_order():
     model = sr.RollModel(1.0, zeta=0.1)
     exc = sr.HarmonicMoment(0.2, 1.2)
     t_end = 10.0
-    exact, _ = forced_linear(np.array([t_end]), 0.1, 0.0, 1.0, 0.1, 0.2, 1.2)
     errs = []
     for dt in (0.2, 0.1, 0.05):
         res = sr.simulate(model, exc, y0=(0.1, 0.0), t_span=(0, t_end), fixed_step=dt)
-        errs.append(abs(res.phi[-1] - exact[0]))
+        exact, _ = forced_linear(res.t, 0.1, 0.0, 1.0, 0.1, 0.2, 1.2)
+        errs.append(np.max(np.abs(res.phi - exact)))
         assert res.n_accepted == round(t_end / dt)
     orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
     assert np.all((orders > 4.5) & (orders < 5.6)), orders
