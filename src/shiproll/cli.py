@@ -137,5 +137,18 @@ def tank(
     console.print(table)
 
 
-def main():  # pragma: no cover
-    app()
+def _register_extensions():
+    """Commands of the other capabilities live in their own modules, each with ``register(app)``."""
+    import importlib
+
+    for name in ("cli_records", "cli_resonance", "cli_global"):
+        try:
+            module = importlib.import_module(f"{__package__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name == f"{__package__}.{name}":
+                continue
+            raise
+        module.register(app)
+
+
+_register_extensions()
