@@ -19,6 +19,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_show_locals=False,
+    rich_markup_mode=None,
 )
 console = Console()
 
@@ -122,7 +123,8 @@ def tank(
     depth: float = typer.Option(..., "--depth", help="water depth H [m]"),
     modes: int = typer.Option(3, "--modes", help="how many modes to list"),
 ):
-    """Free-surface natural frequencies of a rectangular tank (SPEC 11), to place the wave-maker speed."""
+    """Free-surface natural frequencies of a rectangular tank (SPEC 11), in [rad/s], Hz and s, with the
+    flap wave-maker speed [rad/s] that excites each (waves at twice the motor speed)."""
     from .tank import sloshing_frequency
 
     try:

@@ -131,14 +131,16 @@ class SimulationResult:
         ``forcing_period`` [s] gives impacts per forcing period; None leaves that out.
         """
         duration = float(self.t_end - self.t[0]) if self.t.size else 0.0
+        # extremes over the output points and the events (t_eval may step over an impact)
+        angles = np.concatenate([self.phi, self.impacts["angle"], self.sticks["angle"]])
         out = {
             "status": self.status,
             "message": self.message,
             "duration_s": duration,
-            "max_roll_angle_rad": float(self.phi.max()),
-            "min_roll_angle_rad": float(self.phi.min()),
-            "max_roll_angle_deg": math.degrees(self.phi.max()),
-            "min_roll_angle_deg": math.degrees(self.phi.min()),
+            "max_roll_angle_rad": float(angles.max()),
+            "min_roll_angle_rad": float(angles.min()),
+            "max_roll_angle_deg": math.degrees(angles.max()),
+            "min_roll_angle_deg": math.degrees(angles.min()),
             "max_roll_velocity_rad_s": float(np.abs(self.dphi).max()),
             "impacts": int(len(self.impacts)),
             "max_impact_speed_rad_s": float(-self.impacts["velocity_before"].min()) if len(self.impacts) else 0.0,
