@@ -10,8 +10,6 @@ import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
-
 from ._validation import finite_array, finite_float, nonnegative_float, positive_float
 
 G_STANDARD = 9.80665  # m/s^2, used only where the caller does not give g
@@ -45,9 +43,11 @@ class GZCurve:
     angle: np.ndarray
     gz: np.ndarray
     scale: float = 1.0
-    _pchip: PchipInterpolator = field(init=False, repr=False, compare=False)
+    _pchip: object = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
+        from scipy.interpolate import PchipInterpolator
+
         ang = finite_array("GZCurve angle", self.angle, min_size=2)
         gz = finite_array("GZCurve gz", self.gz, min_size=2)
         if ang.shape != gz.shape:
