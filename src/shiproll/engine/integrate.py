@@ -44,6 +44,25 @@ def _grow(a, n):
 
 
 @njit(**_JIT)
+def _push3(a, n, c0, c1, c2):
+    a = _grow(a, n)
+    a[n, 0] = c0
+    a[n, 1] = c1
+    a[n, 2] = c2
+    return a, n + 1
+
+
+@njit(**_JIT)
+def _push4(a, n, c0, c1, c2, c3):
+    a = _grow(a, n)
+    a[n, 0] = c0
+    a[n, 1] = c1
+    a[n, 2] = c2
+    a[n, 3] = c3
+    return a, n + 1
+
+
+@njit(**_JIT)
 def _emit_dense(out, je, t_eval, t, t_end, h, y0, y1, k, form, br0, br1, kk, phib):
     """Fill the requested output times in ``(t, t_end]`` from the dense output of the last step."""
     while je < t_eval.shape[0] and t_eval[je] <= t_end:
@@ -171,18 +190,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                 br0 = -br0
                 p, vplus = to_physical(form, y0, y1, br0, br1, kk, phib)
                 e = 1.0 - 2.0 * kk / (1.0 + kk)
-            imp = _grow(imp, n_imp)
-            imp[n_imp, 0] = t
-            imp[n_imp, 1] = phib
-            imp[n_imp, 2] = vminus
-            imp[n_imp, 3] = vplus
-            n_imp += 1
+            imp, n_imp = _push4(imp, n_imp, t, phib, vminus, vplus)
             if dense_all:
-                out = _grow(out, n_out)
-                out[n_out, 0] = t
-                out[n_out, 1] = phib
-                out[n_out, 2] = vplus
-                n_out += 1
+                out, n_out = _push3(out, n_out, t, phib, vplus)
             accel = free_force(t, phib, sys) - mf
             chatter = e < 1.0 and accel < 0.0 and vplus * vplus < -2.0 * accel * chatter_height
             if form == 1:
@@ -204,11 +214,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                 t = t_new
                 y1 = 0.0
                 if dense_all:
-                    out = _grow(out, n_out)
-                    out[n_out, 0] = t
-                    out[n_out, 1] = phib
-                    out[n_out, 2] = 0.0
-                    n_out += 1
+                    out, n_out = _push3(out, n_out, t, phib, 0.0)
                 if t >= t1:
                     break
                 action = _REST
@@ -239,11 +245,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                     br1 = direction * br0
                 need_f0 = True
                 if dense_all and n_out > 0 and out[n_out - 1, 0] != t:
-                    out = _grow(out, n_out)
-                    out[n_out, 0] = t
-                    out[n_out, 1] = p
-                    out[n_out, 2] = 0.0
-                    n_out += 1
+                    out, n_out = _push3(out, n_out, t, p, 0.0)
 
         if action == _CAPSIZE:
             status = STATUS_CAPSIZED
@@ -287,18 +289,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
             if not dense_all:
                 n_out = _emit_const(out, n_out, t_eval, t_stop, p)
             if t_stop > stick_start and (mf > 0.0 or kind == STICK_BARRIER):
-                stk = _grow(stk, n_stk)
-                stk[n_stk, 0] = stick_start
-                stk[n_stk, 1] = t_stop
-                stk[n_stk, 2] = p
-                stk[n_stk, 3] = kind
-                n_stk += 1
+                stk, n_stk = _push4(stk, n_stk, stick_start, t_stop, p, kind)
                 if dense_all:
-                    out = _grow(out, n_out)
-                    out[n_out, 0] = t_stop
-                    out[n_out, 1] = p
-                    out[n_out, 2] = 0.0
-                    n_out += 1
+                    out, n_out = _push3(out, n_out, t_stop, p, 0.0)
             t = t_stop
             stuck = False
             if released == 0.0:
@@ -409,11 +402,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
             k[0, 1] = k[6, 1]
             if dense_all:
                 p, v = to_physical(form, y0, y1, br0, br1, kk, phib)
-                out = _grow(out, n_out)
-                out[n_out, 0] = t
-                out[n_out, 1] = p
-                out[n_out, 2] = v
-                n_out += 1
+                out, n_out = _push3(out, n_out, t, p, v)
             factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
             if rejected:
                 factor = min(factor, 1.0)
@@ -440,11 +429,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
         work += 1
         if dense_all:
             p, v = to_physical(form, y0, y1, br0, br1, kk, phib)
-            out = _grow(out, n_out)
-            out[n_out, 0] = t
-            out[n_out, 1] = p
-            out[n_out, 2] = v
-            n_out += 1
+            out, n_out = _push3(out, n_out, t, p, v)
         action = ev_act
 
     counters = np.array([nfev, nacc, nrej, work], dtype=np.int64)
