@@ -1,0 +1,50 @@
+"""Identification of the roll model from tests (SPEC 8), each returning a fit result in the style of lmfit.
+
+* :func:`roll_decay` - free decay: release, offset, natural frequency, equivalent damping against amplitude,
+  linear / quadratic / cubic / Coulomb parts, then a full simulation fit; ``.model`` is ready to simulate.
+* :func:`find_release` - where a free decay starts (to predict a repeat run from its own release).
+* :func:`restoring_from_capsize`, :func:`restoring_from_gz` - restoring from a capsize angle or a GZ table.
+* :func:`wave_components` - frequency, amplitude, phase of the main components of a wave-gauge record;
+  ``.excitation()`` gives the :class:`~shiproll.WaveExcitation`.
+* :func:`restitution` - the exponential law of SPEC 5 fitted to impacts; ``.law``, ``.random_law(seed)``.
+* :func:`forced` - chosen coefficients fitted between simulated and measured forced roll.
+* :func:`compare` - time-domain, peak-envelope, period and spectral errors of a prediction; ``.plot()``.
+* :mod:`shiproll.identify.synthetic` - simulated records with noise and quantisation, for recovery tests.
+
+Every result carries ``params``, ``stderr``, ``covar``, ``correl``, ``chisqr``, ``redchi``, ``aic``, ``bic``,
+``success``, ``message`` and ``report()`` (:class:`FitResult`). Angles in rad, times in s.
+"""
+
+import importlib
+
+# names load on first use, so that the command line (``shiproll.identify.commands``) starts quickly
+_WHERE = {
+    "roll_decay": "decay", "find_release": "decay_start", "DecayFit": "decay", "DecayStart": "decay_start", "PARTS": "decay",
+    "restoring_from_capsize": "restoring", "restoring_from_gz": "restoring", "RestoringFit": "restoring",
+    "wave_components": "waves", "WaveFit": "waves",
+    "restitution": "restitution_law", "RestitutionFit": "restitution_law",
+    "forced": "forced_roll", "ForcedFit": "forced_roll", "FORCED_PARAMS": "forced_roll",
+    "compare": "comparison", "Comparison": "comparison",
+    "FitResult": "fitresult",
+}
+
+__all__ = [
+    "roll_decay", "find_release", "restoring_from_capsize", "restoring_from_gz", "wave_components",
+    "restitution", "forced", "compare",
+    "FitResult", "DecayFit", "DecayStart", "RestoringFit", "WaveFit", "RestitutionFit", "ForcedFit", "Comparison",
+    "PARTS", "FORCED_PARAMS",
+]
+
+
+def __getattr__(name):
+    if name == "synthetic":
+        return importlib.import_module(".synthetic", __name__)
+    if name in _WHERE:
+        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'shiproll.identify' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -1,0 +1,267 @@
+"""``shiproll identify decay|waves|restitution|forced``: fitted values with errors, an overlay plot, fit.json and a
+scenario file that reproduces the fit (checked by loading it back)."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from ..cli_records import _agg, console, fail, load_angle_record, save_figure
+from . import scenario_out as so
+
+identify_app = typer.Typer(help="Identify the model from measured records (SPEC 8); angles in rad unless -deg.",
+                           no_args_is_help=True)
+
+_ANGLE = typer.Option("phi", "--angle-column", help="column holding the roll angle")
+_UNITS = typer.Option("rad", "--angle-units", help="unit of the angle column: rad or deg")
+_TIME = typer.Option("time", "--time-column", help="column holding the time [s]")
+
+
+def _split(text: str) -> tuple:
+    return tuple(p.strip() for p in text.split(",") if p.strip())
+
+
+def _print_fit(fit, title: str) -> None:
+    tab = Table(title=title)
+    for col in ("parameter", "value", "std. error", "rel. error", "units"):
+        tab.add_column(col, justify="left" if col in ("parameter", "units") else "right")
+    for name, value in fit.params.items():
+        err = fit.stderr.get(name, 0.0)
+        varied = name in fit.var_names or name in fit.derived
+        rel = f"{100 * abs(err / value):.2f} %" if varied and value and math.isfinite(err) else "-"
+        tab.add_row(name, f"{value:.6g}", f"{err:.3g}" if varied else "fixed", rel, fit.units.get(name, ""))
+    console().print(tab)
+    console().print(f"{fit.message}; reduced chi-square {fit.redchi:.4g} over {fit.ndata} points")
+
+
+def _finish(out: Path, fit, files: list, extra: dict | None = None) -> None:
+    data = {**fit.to_dict(), **(extra or {}), "files": files}
+    (out / "fit.json").write_text(json.dumps(data, indent=2))
+    console().print(f"fit.json and {', '.join(files)} in [bold]{out}[/]")
+
+
+def _base(path: Path | None):
+    if path is None:
+        return None
+    from ..scenario import Scenario, ScenarioError
+
+    try:
+        return Scenario.load(path)
+    except ScenarioError as exc:
+        fail(str(exc))
+
+
+def _strip(d):
+    if isinstance(d, dict):
+        return {k: _strip(v) for k, v in d.items() if v is not None and v != []}
+    if isinstance(d, list):
+        return [_strip(x) for x in d]
+    return d
+
+
+def _write(out: Path, name: str, data: dict, comment: str) -> str:
+    from ..scenario import ScenarioError
+
+    try:
+        so.write_scenario(out / name, data, comment)
+    except ScenarioError as exc:  # a bug here, not the user's: say so plainly
+        fail(f"the scenario written to {out / name} does not load back ({exc}); please report this")
+    return name
+
+
+@identify_app.command("decay")
+def decay(
+    record: Path = typer.Argument(..., help="CSV record of a free-decay test"),
+    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME,
+    parts: str = typer.Option("linear,quadratic", "--parts", help="damping parts: linear, quadratic, cubic, coulomb"),
+    restoring: str = typer.Option("linear", "--restoring", help="linear, or cubic to fit restoring_3 too"),
+    release: float = typer.Option(None, "--release", help="release time [s]; found from the record by default"),
+    t_end: float = typer.Option(None, "--t-end", help="last time used [s]"),
+    refine: bool = typer.Option(True, "--refine/--no-refine", help="fit the simulated decay to the record"),
+    output: Path = typer.Option(Path("shiproll-decay"), "-o", "--output", help="folder for the results"),
+):
+    """Free decay: natural frequency and damping with errors; overlay plot and a scenario that reproduces it."""
+    from . import roll_decay
+
+    t, phi, ds = load_angle_record(record, angle_column, angle_units, time_column)
+    try:
+        fit = roll_decay(t, phi, parts=_split(parts), restoring=restoring, release=release, t_end=t_end, refine=refine)
+    except ValueError as exc:
+        fail(str(exc))
+    _print_fit(fit, f"free decay {record.name}")
+    output.mkdir(parents=True, exist_ok=True)
+    _agg()
+    files = [save_figure(fit.plot(title=f"{record.name}: free decay"), output / "decay_fit.png")]
+    data = {"name": f"free decay identified from {record.name}",
+            "description": f"roll angles from the offset {fit.offset:.6g} rad of the record; release at "
+                           f"t = {fit.release_time:.6g} s",
+            "model": so.model_table(fit.model),
+            "simulation": so.simulation_table(fit.release_time, float(fit.t[-1]), fit.release_angle, 0.0,
+                                              float(ds.attrs["sampling_interval"]))}
+    files.append(_write(output, "scenario.toml", data, f"shiproll identify decay {record.name}: reproduces the fit"))
+    _finish(output, fit, files, {"offset_rad": fit.offset, "damped_omega_rad_s": fit.damped_omega})
+
+
+@identify_app.command("waves")
+def waves(
+    gauge: Path = typer.Argument(..., help="CSV record of a wave gauge"),
+    column: str = typer.Option("eta", "--column", help="column holding the wave elevation"),
+    units: str = typer.Option("m", "--units", help="unit of that column: m, cm or mm"),
+    time_column: str = _TIME,
+    n: int = typer.Option(2, "--n", help="number of wave components"),
+    alpha0: float = typer.Option(1.0, "--alpha0", help="effective wave-slope coefficient of the scenario"),
+    omega_n: float = typer.Option(None, "--omega-n", help="natural frequency [rad/s] of a bare model for the scenario"),
+    base: Path = typer.Option(None, "--scenario", help="scenario whose model and run the waves are put into"),
+    output: Path = typer.Option(Path("shiproll-waves"), "-o", "--output", help="folder for the results"),
+):
+    """Wave components of a gauge record; writes the scenario (with --scenario or --omega-n) or waves.toml."""
+    from ..io import read_record
+    from . import wave_components
+
+    try:
+        ds = read_record(gauge, columns={"wave_elevation": column}, units={column: units}, time=time_column)
+        fit = wave_components(ds.time.values, ds.wave_elevation.values, n=n)
+    except (OSError, ValueError) as exc:
+        fail(str(exc))
+    _print_fit(fit, f"wave components of {gauge.name}")
+    output.mkdir(parents=True, exist_ok=True)
+    _agg()
+    files = [save_figure(fit.plot(title=f"{gauge.name}: {n} components"), output / "waves_fit.png")]
+    waves_tab = so.waves_table(fit.excitation(alpha0=alpha0))
+    sc = _base(base)
+    t = ds.time.values
+    if sc is not None or omega_n is not None:
+        data = _strip(sc.model_dump()) if sc is not None else {
+            "model": {"omega_n": omega_n}, "simulation": so.simulation_table(t[0], t[-1], 0.0, 0.0)}
+        data["name"] = f"waves identified from {gauge.name}"
+        data["excitation"] = {"waves": waves_tab}
+        files.append(_write(output, "scenario.toml", data, f"shiproll identify waves {gauge.name}"))
+    else:
+        text = so.dumps({"excitation": {"waves": waves_tab}},
+                        f"waves identified from {gauge.name}; paste into a scenario (or pass --scenario / --omega-n)")
+        (output / "waves.toml").write_text(text)
+        files.append("waves.toml")
+    _finish(output, fit, files)
+
+
+def _impacts_from(path: Path, barrier_deg, angle_column, angle_units, time_column):
+    """Velocities and e of a detect_impacts table, read from an impacts CSV or detected in a roll record."""
+    from ..io import read_record
+
+    if not path.is_file():
+        fail(f"{path} does not exist or is not a file; give the path of an impacts CSV or of a roll record")
+    lines = path.read_text().splitlines()
+    head = lines[0] if lines else ""
+    if "velocity_before" in head and "restitution" in head:
+        try:
+            ds = read_record(path, columns={"velocity_before": "velocity_before", "restitution": "restitution"},
+                             resample=False)
+        except (OSError, ValueError) as exc:
+            fail(str(exc))
+        return ds.velocity_before.values, ds.restitution.values, None, None
+    if barrier_deg is None:
+        fail(f"{path} is a roll record (no velocity_before and restitution columns); pass --barrier-deg to detect "
+             "the impacts")
+    from ..analysis import detect_impacts
+
+    t, phi, _ = load_angle_record(path, angle_column, angle_units, time_column)
+    try:
+        table = detect_impacts(t, phi, math.radians(barrier_deg))
+    except ValueError as exc:
+        fail(str(exc))
+    return table.velocity_before.values, table.restitution.values, table, (t, phi)
+
+
+@identify_app.command("restitution")
+def restitution(
+    source: Path = typer.Argument(..., help="impacts CSV (velocity_before, restitution) or a roll record"),
+    barrier_deg: float = typer.Option(None, "--barrier-deg", help="barrier angle [deg] to detect impacts in a record"),
+    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME,
+    terms: str = typer.Option("z1,z2", "--terms", help="coefficients of e = exp(z1|v| + z2 v^2) to fit"),
+    scatter: bool = typer.Option(False, "--random/--no-random", help="write the random law with the measured scatter"),
+    base: Path = typer.Option(None, "--scenario", help="scenario whose barrier gets the fitted law"),
+    output: Path = typer.Option(Path("shiproll-restitution"), "-o", "--output", help="folder for the results"),
+):
+    """Restitution law from impacts; writes the scenario (with --scenario) or barrier.toml."""
+    from . import restitution as fit_restitution
+
+    v, e, table, rec = _impacts_from(source, barrier_deg, angle_column, angle_units, time_column)
+    try:
+        fit = fit_restitution(v, e, terms=_split(terms))
+    except ValueError as exc:
+        fail(str(exc))
+    _print_fit(fit, f"restitution from {source.name}")
+    console().print(f"e over {e.size} impacts: mean {fit.mean:.4f}, std {fit.std:.4f}, scatter about the law "
+                    f"{fit.scatter:.4f}")
+    output.mkdir(parents=True, exist_ok=True)
+    _agg()
+    files = [save_figure(fit.plot(title=source.name), output / "restitution.png")]
+    if table is not None:
+        from .. import plotting_records as pr
+
+        files.append(save_figure(pr.impacts(*rec, table, title=source.name), output / "impacts.png"))
+    law = fit.random_law(seed=0) if scatter else fit.law
+    sc = _base(base)
+    angle = math.radians(barrier_deg) if barrier_deg is not None else (sc.barrier.build().angle if sc and sc.barrier
+                                                                       else None)
+    if sc is not None and angle is not None:
+        data = _strip(sc.model_dump())
+        data["barrier"] = so.barrier_table(angle, law)
+        data["name"] = f"{sc.name} with the restitution law of {source.name}".strip()
+        files.append(_write(output, "scenario.toml", data, f"shiproll identify restitution {source.name}"))
+    elif angle is not None:
+        (output / "barrier.toml").write_text(so.dumps({"barrier": so.barrier_table(angle, law)},
+                                                      f"restitution law from {source.name}; paste into a scenario"))
+        files.append("barrier.toml")
+    _finish(output, fit, files, {"mean": fit.mean, "std": fit.std, "scatter": fit.scatter})
+
+
+@identify_app.command("forced")
+def forced(
+    record: Path = typer.Argument(..., help="CSV record of the roll in waves"),
+    base: Path = typer.Option(..., "--scenario", help="scenario with the starting model (and the waves if no gauge)"),
+    gauge: Path = typer.Option(None, "--gauge", help="CSV wave-gauge record; its waves replace the scenario's"),
+    wave_column: str = typer.Option("eta", "--wave-column", help="wave-elevation column of the gauge"),
+    wave_units: str = typer.Option("m", "--wave-units", help="unit of that column"),
+    n: int = typer.Option(2, "--n", help="number of wave components in the gauge"),
+    params: str = typer.Option("quadratic_damping,coulomb", "--params", help="coefficients to fit"),
+    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME,
+    output: Path = typer.Option(Path("shiproll-forced"), "-o", "--output", help="folder for the results"),
+):
+    """Forced roll: chosen coefficients fitted to the record under the identified waves; writes the scenario."""
+    from ..io import read_record
+    from . import forced as fit_forced, wave_components
+
+    sc = _base(base)
+    try:
+        model, excitation, barrier, _ = sc.build()
+    except (ValueError, TypeError) as exc:
+        fail(f"{base}: {exc}")
+    t, phi, ds = load_angle_record(record, angle_column, angle_units, time_column)
+    try:
+        if gauge is not None:
+            g = read_record(gauge, columns={"wave_elevation": wave_column}, units={wave_column: wave_units},
+                            time=time_column)
+            excitation = wave_components(g.time.values, g.wave_elevation.values, n=n)
+        if excitation is None:
+            fail(f"{base} has no excitation and no --gauge was given; give the waves one way or the other")
+        fit = fit_forced(t, phi, excitation, model, params=_split(params), barrier=barrier)
+    except ValueError as exc:
+        fail(str(exc))
+    _print_fit(fit, f"forced roll {record.name}")
+    output.mkdir(parents=True, exist_ok=True)
+    _agg()
+    files = [save_figure(fit.plot(title=f"{record.name}: forced roll"), output / "forced_fit.png")]
+    data = _strip(sc.model_dump())
+    data["name"] = f"forced roll identified from {record.name}"
+    data["model"] = so.model_table(fit.model)
+    if gauge is not None or "alpha0" in fit.var_names:
+        data["excitation"] = {"waves": so.waves_table(fit.excitation)}
+    data["simulation"] = so.simulation_table(float(t[0]), float(t[-1]), fit.y0[0], fit.y0[1],
+                                             float(ds.attrs["sampling_interval"]))
+    files.append(_write(output, "scenario.toml", data, f"shiproll identify forced {record.name}"))
+    _finish(output, fit, files)
