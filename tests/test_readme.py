@@ -10,8 +10,8 @@ BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
 
 
 @pytest.mark.parametrize("code", BLOCKS, ids=[f"block{i}" for i in range(len(BLOCKS))])
-def test_readme_example_runs(code, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
+def test_readme_example_runs(code, monkeypatch):
+    monkeypatch.chdir(README.parent)  # the examples are written to run from a checkout
     exec(compile(code, str(README), "exec"), {})
 
 
