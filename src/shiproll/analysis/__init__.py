@@ -11,6 +11,7 @@ from .portraits import amplitude_velocity, phase_portrait, stroboscopic
 from .spectral import spectrum
 from .steady import SteadyState, steady_state
 from .wavelet import period_to_scale, scale_to_period, scalogram
+from ..ensemble.lyapunov import lyapunov
 
 __all__ = [
     "spectrum",
@@ -25,4 +26,5 @@ __all__ = [
     "detect_impacts",
     "impacts_per_period",
     "impact_map",
+    "lyapunov",
 ]

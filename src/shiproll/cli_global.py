@@ -1,0 +1,197 @@
+"""Command line of global dynamics: ``shiproll basins``, ``shiproll erosion``, ``shiproll bifurcation``.
+
+Registered by :mod:`shiproll.cli` through ``register(app)``. Angles are in degrees where an option
+says ``-deg``, otherwise in radians; velocities in rad/s.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import typer
+
+
+def _grid(text):
+    try:
+        a, b = (int(x) for x in text.lower().split("x"))
+    except ValueError:
+        raise ValueError(f"--grid {text!r} must read NxM (angles x velocities), e.g. 400x400") from None
+    if a < 2 or b < 2:
+        raise ValueError(f"--grid {text!r} needs at least 2 cells per side, e.g. 400x400")
+    return a, b
+
+
+def _range(option, text, with_n=False):
+    parts = text.split(":")
+    try:
+        vals = [float(x) for x in parts]
+    except ValueError:
+        vals = []
+    n_want = 3 if with_n else 2
+    if len(vals) != n_want or (with_n and (vals[2] != int(vals[2]) or vals[2] < 1)) or not vals[1] >= vals[0]:
+        form = "lo:hi:n (n values from lo to hi)" if with_n else "lo:hi with lo < hi"
+        raise ValueError(f"{option} {text!r} must read {form}")
+    return (vals[0], vals[1], int(vals[2])) if with_n else (vals[0], vals[1])
+
+
+def _load(scenario):
+    from .scenario import Scenario
+
+    model, exc, barrier, _ = Scenario.load(scenario).build()
+    return model, exc, barrier
+
+
+def _attractor_table(ds, itg=None):
+    from rich.table import Table
+
+    from .ensemble import REGIMES
+
+    table = Table(title="attractors and outcomes")
+    for col in ("label", "regime", "period", "impacts/cycle", "lyapunov [1/s]", "fraction"):
+        table.add_column(col, justify="right")
+    frac = dict(zip(ds.outcome.values.tolist(), ds.fraction.values.tolist()))
+    for a in range(ds.sizes.get("attractor", 0)):
+        table.add_row(str(a), REGIMES[int(ds.regime[a])], str(int(ds.period[a])), f"{float(ds.impacts_per_cycle[a]):.2f}",
+                      f"{float(ds.lyapunov_exponent[a]):.3g}", f"{frac.get(a, 0.0):.4f}")
+    table.add_row("-1", "capsize", "", "", "", f"{frac.get(-1, 0.0):.4f}")
+    table.add_row("-2", "undecided", "", "", "", f"{frac.get(-2, 0.0):.4f}")
+    return table
+
+
+def basins(
+    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    grid: str = typer.Option("200x200", "--grid", help="cells: angles x velocities, e.g. 400x400"),
+    phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles lo:hi [deg]"),
+    dphi: str = typer.Option("-3:3", "--dphi", help="initial roll velocities lo:hi [rad/s]"),
+    periods: int = typer.Option(100, "--periods", help="forcing periods each cell may take to settle"),
+    phase_deg: float = typer.Option(0.0, "--phase-deg", help="forcing phase of the section [deg]"),
+    tile: int = typer.Option(64, "--tile", help="tile side in cells"),
+    scheduler: str = typer.Option(None, "--scheduler", help="dask.distributed scheduler ADDRESS (default: local, all cores)"),
+    output: Path = typer.Option(Path("basins.zarr"), "-o", "--output", help="Zarr store (resumes a killed run)"),
+    overwrite: bool = typer.Option(False, "--overwrite", help="start again in a store that holds other settings"),
+):
+    """Basin map over initial roll angle and velocity: Zarr store, PNG map and a summary table."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from . import basins as bs
+    from .cli import _fail, console
+    from .scenario import ScenarioError
+
+    try:
+        n_phi, n_v = _grid(grid)
+        lo, hi = _range("--phi-deg", phi_deg)
+        vlo, vhi = _range("--dphi", dphi)
+        model, exc, barrier = _load(scenario)
+        started = time.perf_counter()
+        ds = bs.compute(model, exc, barrier, phi=(math.radians(lo), math.radians(hi), n_phi), dphi=(vlo, vhi, n_v),
+                        periods=periods, phase=math.radians(phase_deg), scheduler=scheduler, store=output,
+                        tile=tile, progress=True, overwrite=overwrite)
+        elapsed = time.perf_counter() - started
+        itg = bs.integrity(ds)
+    except (ScenarioError, ValueError, TypeError, ImportError) as exc_:
+        _fail(str(exc_))
+    png = output.with_suffix(".png")
+    fig = bs.plots.basin_map(ds, title=f"{scenario.stem}: {n_phi}x{n_v} cells, {periods} periods")
+    fig.savefig(png, dpi=150)
+    plt.close(fig)
+    console.print(_attractor_table(ds))
+    console.print(f"GIM {float(itg.gim):.3f}, integrity factor {float(itg.integrity_factor):.3f}, "
+                  f"LIM {float(itg.lim):.3f}; {elapsed:.1f} s. Store [bold]{output}[/], map [bold]{png}[/]")
+
+
+def erosion(
+    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    amplitude_scale: str = typer.Option("0.2:2:10", "--amplitude-scale", help="factors on the excitation lo:hi:n"),
+    grid: str = typer.Option("100x100", "--grid", help="cells per basin map: angles x velocities"),
+    phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles lo:hi [deg]"),
+    dphi: str = typer.Option("-3:3", "--dphi", help="initial roll velocities lo:hi [rad/s]"),
+    periods: int = typer.Option(60, "--periods", help="forcing periods per cell"),
+    tile: int = typer.Option(64, "--tile", help="tile side in cells"),
+    scheduler: str = typer.Option(None, "--scheduler", help="dask.distributed scheduler ADDRESS"),
+    output: Path = typer.Option(Path("erosion"), "-o", "--output", help="folder for erosion.nc, erosion.png, stores"),
+):
+    """Erosion profile: integrity of the safe basin against the excitation amplitude (NetCDF + PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from . import basins as bs
+    from .cli import _fail, console
+    from .scenario import ScenarioError
+
+    try:
+        n_phi, n_v = _grid(grid)
+        a, b, n = _range("--amplitude-scale", amplitude_scale, with_n=True)
+        lo, hi = _range("--phi-deg", phi_deg)
+        vlo, vhi = _range("--dphi", dphi)
+        model, exc, barrier = _load(scenario)
+        output.mkdir(parents=True, exist_ok=True)
+        ero = bs.erosion(model, exc, barrier, scales=np.linspace(a, b, n), phi=(math.radians(lo), math.radians(hi), n_phi),
+                         dphi=(vlo, vhi, n_v), periods=periods, store=output / "stores", scheduler=scheduler,
+                         tile=tile, progress=True)
+    except (ScenarioError, ValueError, TypeError, ImportError) as exc_:
+        _fail(str(exc_))
+    ero.to_netcdf(output / "erosion.nc", engine="h5netcdf")
+    fig = bs.plots.erosion_curve(ero, title=scenario.stem)
+    fig.savefig(output / "erosion.png", dpi=150)
+    plt.close(fig)
+    for s, g, f in zip(ero.amplitude_scale.values, ero.gim.values, ero.integrity_factor.values):
+        console.print(f"scale {s:7.3f}   GIM {g:6.3f}   IF {f:6.3f}")
+    console.print(f"Results in [bold]{output}[/]")
+
+
+def bifurcation(
+    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    parameter: str = typer.Option(..., "--parameter", help="amplitude | omega | barrier | restitution"),
+    value_range: str = typer.Option(None, "--range", help="lo:hi:n (factor, rad/s, rad or 1 by parameter)"),
+    range_deg: str = typer.Option(None, "--range-deg", help="lo:hi:n in degrees (for --parameter barrier)"),
+    transient: int = typer.Option(100, "--transient", help="forcing periods left out at each step"),
+    record: int = typer.Option(20, "--record", help="forcing periods recorded at each step"),
+    output: Path = typer.Option(Path("bifurcation"), "-o", "--output", help="folder for bifurcation.nc and .png"),
+):
+    """Bifurcation diagram: the parameter swept up and down with the state carried over (NetCDF + PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from . import basins as bs
+    from .cli import _fail, console
+    from .scenario import ScenarioError
+
+    try:
+        if (value_range is None) == (range_deg is None):
+            raise ValueError("give exactly one of --range lo:hi:n and --range-deg lo:hi:n")
+        a, b, n = _range("--range" if range_deg is None else "--range-deg", value_range or range_deg, with_n=True)
+        values = np.linspace(a, b, n)
+        if range_deg is not None:
+            if parameter != "barrier":
+                raise ValueError(f"--range-deg is for --parameter barrier, got --parameter {parameter}; use --range")
+            values = np.radians(values)
+        model, exc, barrier = _load(scenario)
+        with console.status(f"sweeping {parameter} over {n} values, up and down ..."):
+            ds = bs.bifurcation(model, exc, barrier, parameter=parameter, values=values, transient=transient,
+                                record=record)
+    except (ScenarioError, ValueError, TypeError) as exc_:
+        _fail(str(exc_))
+    output.mkdir(parents=True, exist_ok=True)
+    ds.to_netcdf(output / "bifurcation.nc", engine="h5netcdf")
+    fig = bs.plots.bifurcation_diagram(ds, title=scenario.stem)
+    fig.savefig(output / "bifurcation.png", dpi=150)
+    plt.close(fig)
+    console.print(f"{n} steps each way; results in [bold]{output}[/]")
+
+
+def register(app) -> None:
+    """Add ``basins``, ``erosion`` and ``bifurcation`` to the ``shiproll`` command line."""
+    app.command("basins")(basins)
+    app.command("erosion")(erosion)
+    app.command("bifurcation")(bifurcation)

@@ -1,0 +1,275 @@
+"""The lockstep ensemble kernel: lanes of trajectories stepped together by fixed-step RK4.
+
+Layout for SIMD: a block holds ``LANES`` trajectories of one system; every step the excitation is
+evaluated once (midpoint and end) for the whole block (for a periodic excitation, once per chunk for
+the steps of one period), then one branch-free loop over the lanes takes
+the RK4 step of each, commits it where nothing happened and flags the lanes that crossed a switching
+surface; the flagged lanes go through :func:`shiproll.ensemble.lane.fixup`. For a polynomial restoring
+law (up to degree 7) the lane loop evaluates it by the same Horner sequence as
+:func:`shiproll.engine.physics.restoring`, inline, so the loop vectorises; other laws call the engine's
+``restoring`` per lane.
+
+For a periodic excitation the step times are taken modulo the period, so every trajectory sees the
+same sequence of excitation values whenever it starts: a lane that finishes (capsize, a known
+attractor, a detected period) is refilled with the next trajectory of its chunk at the next period
+boundary, and the result of a trajectory never depends on the block, chunk or tile it ran in.
+Chunks run in parallel (``prange``) with dynamic scheduling.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from ..engine.physics import B3, C1, HASBAR, MF, NPOLY, OPOLY, PHIB, QA, RKIND, excitation, restoring
+from . import lane as ln
+from .recurrence import BUDGET, CAPSIZED, END, NONFINITE, OUTSIDE, RUNNING, period_end
+
+_JIT = dict(cache=True, nogil=True)
+_FAST = dict(cache=True, nogil=True, fastmath={"contract"})
+LANES = 64
+# columns of the per-system table
+T0, DT, NSUB, CAPHI, CAPLO, VSCALE, PERIODIC_SYS, STUCKDT, NSYSCOL = 0, 1, 2, 3, 4, 5, 6, 7, 8
+
+
+@njit(inline="always")
+def _g(x, poly, c0, c1, c2, c3, c4, c5, c6, c7, p):
+    if poly:
+        return ((((((c7 * x + c6) * x + c5) * x + c4) * x + c3) * x + c2) * x + c1) * x + c0
+    return restoring(x, p)
+
+
+@njit(inline="always")
+def _step_lanes(S, poly, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+    """One RK4 step of every lane, branch-free: commits the flying lanes where nothing happened and
+    flags those that crossed a switching surface (stuck lanes are looked at by :func:`_stuck_lanes`)."""
+    c0, c1, c2, c3, c4, c5, c6, c7 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
+    cl, b3 = p[C1], p[B3]
+    hh = 0.5 * h
+    h6 = h / 6.0
+    rev_on = thr_on > 0.0
+    phi, v, a, s, qs, ms, fl = S[ln.PHI], S[ln.V], S[ln.A], S[ln.S_], S[ln.QS], S[ln.MS], S[ln.FL]
+    tz0, tz1, ta1, flag = S[ln.TZ0], S[ln.TZ1], S[ln.TA1], S[ln.FLAG]
+    for j in range(LANES):
+        y0 = phi[j]
+        y1 = v[j]
+        k1 = a[j]
+        q = qs[j]
+        m = ms[j]
+        x2 = y0 + hh * y1
+        v2 = y1 + hh * k1
+        k2 = xm - _g(x2, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v2 + q * v2 * v2 + b3 * v2 * v2 * v2 + m)
+        x3 = y0 + hh * v2
+        v3 = y1 + hh * k2
+        k3 = xm - _g(x3, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v3 + q * v3 * v3 + b3 * v3 * v3 * v3 + m)
+        x4 = y0 + h * v3
+        v4 = y1 + h * k3
+        k4 = xe - _g(x4, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v4 + q * v4 * v4 + b3 * v4 * v4 * v4 + m)
+        z0 = y0 + h6 * (y1 + 2.0 * v2 + 2.0 * v3 + v4)
+        z1 = y1 + h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        a1 = xe - _g(z0, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * z1 + q * z1 * z1 + b3 * z1 * z1 * z1 + m)
+        # velocity reversal: the engine's test, sign of phi' at 1/4, 1/2, 3/4 and the end of the step
+        sj = s[j]
+        m0 = h * k1
+        m1 = h * a1
+        w1 = sj * (0.84375 * y1 + 0.140625 * m0 + 0.15625 * z1 - 0.046875 * m1)
+        w2 = sj * (0.5 * (y1 + z1) + 0.125 * (m0 - m1))
+        w3 = sj * (0.15625 * y1 + 0.046875 * m0 + 0.84375 * z1 - 0.140625 * m1)
+        rev = rev_on & ((sj * z1 < 0.0) | (w1 < 0.0) | (w2 < 0.0) | (w3 < 0.0))
+        bad = rev | (hb & (z0 < phib)) | (z0 >= cap_hi) | (z0 <= cap_lo) | (not (abs(z0) + abs(z1) < np.inf))
+        fly = fl[j] != 0.0
+        ok = fly & (not bad)
+        phi[j] = z0 if ok else y0
+        v[j] = z1 if ok else y1
+        a[j] = a1 if ok else k1
+        tz0[j] = z0
+        tz1[j] = z1
+        ta1[j] = a1
+        flag[j] = 1.0 if (fly & bad) else 0.0
+
+
+@njit(**_JIT)
+def _stuck_lanes(S, h, xe, mf):
+    """Stuck lanes: flag those whose stick ends in the step (or that hold after chattering)."""
+    st, hold, atb, gst, flag, pstk = S[ln.ST], S[ln.HOLD], S[ln.ATB], S[ln.GST], S[ln.FLAG], S[ln.PSTK]
+    for j in range(LANES):
+        if st[j] == 0.0:
+            continue
+        f = xe - gst[j]
+        if hold[j] > 0.0 or f - mf > 0.0 or (-f - mf > 0.0 and atb[j] == 0.0):
+            flag[j] = 1.0
+        else:
+            pstk[j] += h
+
+
+@njit(**_FAST)
+def _steps_poly(S, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+    _step_lanes(S, True, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+
+
+@njit(**_FAST)
+def _steps_generic(S, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+    _step_lanes(S, False, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+
+
+@njit(**_JIT)
+def _count_stuck(S):
+    n = 0
+    for j in range(LANES):
+        if S[ln.ST, j] != 0.0:
+            n += 1
+    return n
+
+
+@njit(**_JIT)
+def _start_lane(j, S, y, t0, p, cap_hi, cap_lo, chatter_h):
+    """Put a trajectory with initial state ``y`` into lane ``j`` at time ``t0``; returns its status."""
+    for r in range(ln.NS):
+        S[r, j] = 0.0
+    phi, v = y[0], y[1]
+    S[ln.PHI, j] = phi
+    S[ln.V, j] = v
+    if not (cap_lo < phi < cap_hi):
+        return CAPSIZED
+    if p[HASBAR] != 0.0 and phi < p[PHIB]:
+        return OUTSIDE
+    xt = excitation(t0, p)
+    if p[HASBAR] != 0.0 and phi == p[PHIB] and v < 0.0:
+        ln._impact(j, S, t0, xt, p, chatter_h)
+    elif v == 0.0:
+        ln.rest(j, S, t0, xt, p)
+    else:
+        s = 1.0 if v > 0.0 else -1.0
+        S[ln.FL, j] = 1.0
+        ln.set_branch(j, S, s, p)
+        S[ln.A, j] = ln.accel_xi(xt, phi, v, s, p)
+    return RUNNING
+
+
+@njit(**_JIT)
+def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts,
+               att_tol, att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring,
+               chat_ring):
+    sid = chunk_sys[c]
+    p = P[sid]
+    t0, dt, nsub = sysinfo[sid, T0], sysinfo[sid, DT], np.int64(sysinfo[sid, NSUB])
+    cap_hi, cap_lo, vscale = sysinfo[sid, CAPHI], sysinfo[sid, CAPLO], sysinfo[sid, VSCALE]
+    periodic = sysinfo[sid, PERIODIC_SYS] != 0.0
+    T = nsub * dt
+    n_periods, max_events = iset[0], iset[6]
+    tol2, chatter_h = fset[0] * fset[0], fset[1]
+    hb = p[HASBAR] != 0.0
+    phib = p[PHIB]
+    thr_on = 1.0 if (hb or p[MF] != 0.0 or p[QA] != 0.0) else 0.0
+    coef = np.zeros(8)
+    poly = p[RKIND] == 0.0 and p[NPOLY] <= 8
+    if poly:
+        for k in range(int(p[NPOLY])):
+            coef[k] = p[int(p[OPOLY]) + k]
+    # a periodic excitation repeats every period: its values at the step ends and midpoints, once
+    xe_tab = np.empty(nsub)
+    xm_tab = np.empty(nsub)
+    if periodic:
+        for n in range(nsub):
+            xm_tab[n] = excitation(t0 + n * dt + 0.5 * dt, p)
+            xe_tab[n] = excitation(t0 + (n + 1) * dt, p)
+    S = np.zeros((ln.NS, LANES))
+    traj = np.full(LANES, -1, np.int64)
+    kk = np.zeros(LANES, np.int64)
+    streak = np.zeros((LANES, max(iset[1], 1)), np.int64)
+    cand = np.zeros((LANES, 3))
+    nxt = chunk_lo[c]
+    hi = chunk_hi[c]
+    kp = 0
+    while True:
+        # ---- fill idle lanes at the period boundary (time t0 modulo the period)
+        n_act = 0
+        for j in range(LANES):
+            while traj[j] < 0 and nxt < hi and (periodic or kp == 0):
+                i = order[nxt]
+                nxt += 1
+                kk[j] = 0
+                streak[j, :] = 0
+                cand[j, 0] = -1.0
+                cand[j, 1] = 0.0
+                r = _start_lane(j, S, y0[i], t0 if periodic else t0 + kp * T, p, cap_hi, cap_lo, chatter_h)
+                ring[i, 0, 0] = y0[i, 0]
+                ring[i, 0, 1] = y0[i, 1]
+                if r != RUNNING:
+                    status[i] = r
+                    tstop[i] = 0.0
+                    S[ln.FL, j] = 0.0
+                    S[ln.ST, j] = 0.0
+                    continue
+                traj[j] = i
+            if traj[j] >= 0:
+                n_act += 1
+        if n_act == 0:
+            return
+        n_stuck = _count_stuck(S)
+        # ---- one forcing period in lockstep
+        for n in range(nsub):
+            base = n if periodic else kp * nsub + n
+            t = t0 + base * dt
+            te = t0 + (base + 1) * dt
+            if periodic:
+                xm = xm_tab[n]
+                xe = xe_tab[n]
+            else:
+                xm = excitation(t + 0.5 * dt, p)
+                xe = excitation(te, p)
+            if poly:
+                _steps_poly(S, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+            else:
+                _steps_generic(S, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+            if n_stuck > 0:
+                _stuck_lanes(S, dt, xe, p[MF])
+            fixed = False
+            for j in range(LANES):
+                if S[ln.FLAG, j] == 0.0 or traj[j] < 0:
+                    continue
+                fixed = True
+                r = ln.fixup(j, S, t, te, xe, p, cap_hi, cap_lo, chatter_h, thr_on > 0.0, max_events)
+                if r != ln.OK:
+                    i = traj[j]
+                    status[i] = CAPSIZED if r == ln.CAPSIZED else (NONFINITE if r == ln.NONFINITE else BUDGET)
+                    tstop[i] = (S[ln.TCAP, j] if r == ln.CAPSIZED else te) + (kk[j] * T if periodic else 0.0) - t0
+                    nsamp[i] = kk[j]
+                    traj[j] = -1
+                    S[ln.FL, j] = 0.0
+                    S[ln.ST, j] = 0.0
+                    n_act -= 1
+            if fixed:
+                n_stuck = _count_stuck(S)
+            if n_act == 0:
+                break
+        # ---- the period's stroboscopic sample and the recurrence tests
+        for j in range(LANES):
+            i = traj[j]
+            if i < 0:
+                continue
+            kk[j] += 1
+            r = period_end(i, kk[j], S[ln.PHI, j], S[ln.V, j], S[ln.PIMP, j], S[ln.PSTK, j], S[ln.PCHAT, j],
+                           sid, vscale, T, iset, tol2, att_off, att_pts, att_tol, att_sys, ring, imp_ring,
+                           stk_ring, chat_ring, streak[j], cand[j], match, period, tconv)
+            S[ln.PIMP, j] = 0.0
+            S[ln.PSTK, j] = 0.0
+            S[ln.PCHAT, j] = 0.0
+            if r != RUNNING or kk[j] >= n_periods:
+                status[i] = END if r == RUNNING else r
+                tstop[i] = kk[j] * T
+                nsamp[i] = kk[j]
+                traj[j] = -1
+                S[ln.FL, j] = 0.0
+                S[ln.ST, j] = 0.0
+        kp += 1
+
+
+@njit(parallel=True, **_JIT)
+def run_lockstep(P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts, att_tol,
+                 att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring, chat_ring):
+    """Integrate every chunk of trajectories; outputs are written by trajectory index."""
+    for c in prange(chunk_sys.shape[0]):
+        _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts,
+                   att_tol, att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring,
+                   chat_ring)

@@ -1,0 +1,149 @@
+"""Pack one or several systems (model, excitation, barrier) for the ensemble kernels.
+
+Each system becomes one row of a 2-D parameter array (the engine's vector of
+:func:`shiproll.engine.pack.pack_system`, zero padded) and one row of a small table with its start
+time, step, steps per period, capsize angles, velocity scale and whether its excitation is periodic.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validation import finite_float
+from ..barrier import Barrier
+from ..engine.pack import pack_system
+from ..excitation import Excitation
+from ..model import RollModel
+from . import kernel as kn
+
+
+def _active_harmonics(model, excitation):
+    if excitation is None:
+        return np.zeros((0, 3)), False
+    h = np.asarray(excitation.harmonics(model), float).reshape(-1, 3)
+    return h[(h[:, 1] > 0) & (h[:, 0] != 0)], bool(excitation.tables(model))
+
+
+def forcing_omega(model, excitation) -> float:
+    """Frequency of the largest harmonic term [rad/s]; ``model.omega_n`` for an unforced system."""
+    h, _ = _active_harmonics(model, excitation)
+    if len(h) == 0:
+        return model.omega_n
+    return float(h[np.argmax(np.abs(h[:, 0])), 1])
+
+
+def forcing_period(model, excitation, max_multiple: int = 64):
+    """``(T, periodic)``: the common period of the harmonic terms [s] and whether ``xi`` repeats.
+
+    The period is the smallest multiple ``m <= max_multiple`` of the main term's period over which
+    every term repeats; without one (incommensurate terms, or tables) it is the main term's period and
+    ``periodic`` is False. An unforced (or constant) excitation is periodic with the natural period.
+    """
+    h, tables = _active_harmonics(model, excitation)
+    w = forcing_omega(model, excitation)
+    if len(h) == 0:
+        return 2.0 * math.pi / w, not tables
+    for m in range(1, max_multiple + 1):
+        cycles = h[:, 1] * m / w
+        if np.all(np.abs(cycles - np.round(cycles)) <= 1e-9 * np.maximum(1.0, cycles)):
+            return 2.0 * math.pi * m / w, not tables
+    return 2.0 * math.pi / w, False
+
+
+def _auto_steps(model, excitation, T):
+    """128 steps per period of the fastest harmonic term (or of the natural frequency)."""
+    h, _ = _active_harmonics(model, excitation)
+    w = max([model.omega_n, *h[:, 1]])
+    return int(128 * math.ceil(T * w / (2.0 * math.pi) - 1e-9))
+
+
+@dataclass
+class Systems:
+    """Packed systems: ``P`` (n_sys, len_p), ``info`` (n_sys, NSYSCOL) and the objects they came from."""
+
+    P: np.ndarray
+    info: np.ndarray
+    items: list
+
+    @property
+    def n(self) -> int:
+        return self.P.shape[0]
+
+
+def check_system(model, excitation, barrier):
+    if not isinstance(model, RollModel):
+        raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
+    if excitation is not None and not isinstance(excitation, Excitation):
+        raise TypeError(f"excitation must be a shiproll excitation or None, got {type(excitation).__name__}")
+    if barrier is not None and not isinstance(barrier, Barrier):
+        raise TypeError(f"barrier must be a shiproll.Barrier or None, got {type(barrier).__name__}")
+
+
+def pack_systems(items, *, steps_per_period=None, period=None, phase=0.0, capsize_angle=None) -> Systems:
+    """Pack ``[(model, excitation, barrier), ...]`` with a common sampling rule.
+
+    ``period`` [s] overrides the forcing period of every system (its excitation then counts as
+    periodic only if it repeats over that period); ``phase`` [rad] is the forcing phase of the
+    stroboscopic section, ``t0 = phase / omega``.
+    """
+    from ..simulate import _capsize_limits
+
+    if steps_per_period is not None and int(steps_per_period) < 4:
+        raise ValueError(f"steps_per_period={steps_per_period} is too small; use at least 4, or None for "
+                         "128 steps per period of the fastest term")
+    phase = finite_float("phase", phase)
+    rows, info = [], []
+    for model, excitation, barrier in items:
+        check_system(model, excitation, barrier)
+        p, _, stuck_dt = pack_system(model, excitation, barrier)
+        T, periodic = forcing_period(model, excitation)
+        w = forcing_omega(model, excitation)
+        if period is not None:
+            Tu = finite_float("period", period)
+            if Tu <= 0:
+                raise ValueError(f"period must be positive, got {Tu}; pass the sampling period in s")
+            periodic = periodic and abs(Tu / T - round(Tu / T)) < 1e-9 * max(1.0, Tu / T)
+            T = Tu
+        hi, lo = _capsize_limits(model, capsize_angle)
+        steps = int(steps_per_period) if steps_per_period is not None else _auto_steps(model, excitation, T)
+        row = np.zeros(kn.NSYSCOL)
+        row[kn.T0] = phase / w if excitation is not None else 0.0
+        row[kn.DT] = T / steps
+        row[kn.NSUB] = steps
+        row[kn.CAPHI], row[kn.CAPLO] = hi, lo
+        row[kn.VSCALE] = w
+        row[kn.PERIODIC_SYS] = 1.0 if periodic else 0.0
+        row[kn.STUCKDT] = min(stuck_dt, T / 128.0)
+        rows.append(p)
+        info.append(row)
+    width = max(r.size for r in rows)
+    P = np.zeros((len(rows), width))
+    for k, r in enumerate(rows):
+        P[k, :r.size] = r
+    return Systems(np.ascontiguousarray(P), np.ascontiguousarray(np.array(info)), list(items))
+
+
+def chunks(sys_index, info, threads):
+    """Group trajectories by system into chunks for the kernel: ``(order, chunk_sys, lo, hi)``."""
+    order = np.argsort(sys_index, kind="stable").astype(np.int64)
+    sorted_sys = sys_index[order]
+    c_sys, c_lo, c_hi = [], [], []
+    bounds = np.flatnonzero(np.diff(sorted_sys)) + 1
+    starts = np.concatenate([[0], bounds])
+    ends = np.concatenate([bounds, [len(order)]])
+    L = kn.LANES
+    for a, b in zip(starts, ends):
+        sid = int(sorted_sys[a])
+        n = b - a
+        if info[sid, kn.PERIODIC_SYS] != 0:
+            size = int(np.clip(math.ceil(n / (4 * threads) / L) * L, L, 16 * L))
+        else:
+            size = L
+        for lo in range(a, b, size):
+            c_sys.append(sid)
+            c_lo.append(lo)
+            c_hi.append(min(lo + size, b))
+    return order, np.array(c_sys, np.int64), np.array(c_lo, np.int64), np.array(c_hi, np.int64)
