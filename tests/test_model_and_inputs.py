@@ -156,3 +156,17 @@ def test_other_messages():
         sr.ExponentialRestitution(0.1)
     with pytest.raises(ValueError, match="must increase strictly"):
         sr.TabulatedExcitation([0, 2, 1], [0, 0, 0])
+
+
+def test_variable_metadata_table_has_no_repeated_names():
+    import ast
+    import collections
+
+    from shiproll import _metadata
+
+    tree = ast.parse(open(_metadata.__file__).read())
+    table = next(n for n in ast.walk(tree) if isinstance(n, ast.Dict))
+    counts = collections.Counter(k.value for k in table.keys)
+    assert [k for k, c in counts.items() if c > 1] == []
+    for name, (long_name, units) in _metadata.VARIABLES.items():
+        assert long_name, name
