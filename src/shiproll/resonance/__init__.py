@@ -8,7 +8,16 @@ Two layers:
 * external records (:mod:`shiproll.resonance.records`): :func:`herm_record` and :func:`read_herm_csv` report
   those quantities over the last N cycles of CFD or tank output as an ``xarray.Dataset``.
 
-Frequency sweeps that run the simulator (``herm_sweep``) build on these and live in their own module.
+Sweeps and identification that run the simulator build on these:
+
+* :func:`herm_sweep` (:mod:`~shiproll.resonance.sweep`): each frequency run to steady state with the compiled
+  engine, up and down with the state carried over, one ``xarray.Dataset``; :func:`backbone` and
+  :func:`hysteresis` (:mod:`~shiproll.resonance.branches`) for the branches of a nonlinear response;
+* :func:`fit_response_curve`, :func:`fit_damping`, :func:`response_amplitude`
+  (:mod:`~shiproll.resonance.identify`): an equivalent 1-DOF model from a response curve, damping from sweeps;
+* :func:`integrator_order_study` (:mod:`~shiproll.resonance.convergence`): Stern time-step study of the
+  package's own integrator;
+* plots in :mod:`shiproll.resonance.plots` (matplotlib imported there, inside the functions).
 """
 
 from .harmonic import (
@@ -24,23 +33,32 @@ from .harmonic import (
     work_per_cycle,
 )
 from .records import dominant_omega, herm_record, read_herm_csv
-
-# --- sweeps that run the simulator -----------------------------------------------------------------------
-# herm_sweep(model, omegas, moment, direction="both", cycles=4) -> Dataset over omega (SPEC section 12) is
-# added here by the lead, e.g. ``from .sweep import herm_sweep``, and appended to __all__ below.
+from .branches import backbone, hysteresis
+from .convergence import integrator_order_study
+from .identify import DampingFit, ResponseCurveFit, fit_damping, fit_response_curve, response_amplitude
+from .sweep import herm_sweep
 
 __all__ = [
+    "DampingFit",
     "Fundamental",
     "PeakInertia",
+    "ResponseCurveFit",
+    "backbone",
     "dominant_omega",
     "equivalent_damping",
+    "fit_damping",
+    "fit_response_curve",
     "fundamental",
     "herm_record",
+    "herm_sweep",
+    "hysteresis",
     "inertia_at_peaks",
+    "integrator_order_study",
     "peak_lag",
     "peaks",
     "phase_difference",
     "phase_shift",
     "read_herm_csv",
+    "response_amplitude",
     "work_per_cycle",
 ]

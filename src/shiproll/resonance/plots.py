@@ -1,0 +1,168 @@
+"""Plots of a HERM sweep (:func:`shiproll.resonance.herm_sweep`): response curve, phases, inertia, time traces.
+
+Each function takes the sweep dataset and ``ax=`` (a new figure is made when None; ``traces`` makes its own
+figure) and returns the figure; none calls ``show()``. matplotlib is imported inside the functions. Angles are
+drawn in degrees, as people read them; the data stay in radians.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["inertia_curve", "phase_curves", "response_curve", "traces"]
+
+_STYLE = {"up": dict(marker="^", ls="-", color="C0"), "down": dict(marker="v", ls="--", color="C3")}
+
+
+def _axes(ax, figsize=(6.4, 3.6)):
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+    return ax.figure, ax
+
+
+def _branches(ds):
+    """``(label, dataset)`` per direction and moment level of the sweep."""
+    dirs = list(ds["direction"].values) if "direction" in ds.dims else [str(ds["direction"].values)]
+    moments = list(ds["moment"].values) if "moment" in ds.dims else [float(ds["moment"].values)]
+    unit = ds["moment"].attrs.get("units", "")
+    for d in dirs:
+        for m in moments:
+            sub = ds
+            if "direction" in ds.dims:
+                sub = sub.sel(direction=d)
+            if "moment" in ds.dims:
+                sub = sub.sel(moment=m)
+            label = f"sweep {d}" + (f", moment {m:g} {unit}" if "moment" in ds.dims else "")
+            yield str(d), label, sub
+
+
+def _line(ax, sub, name, d, label, scale=1.0, multi=False):
+    style = dict(_STYLE.get(d, {}))
+    if multi:
+        style.pop("color")
+    ax.plot(sub["omega"], scale * sub[name], ms=3.5, lw=1.0, label=label, **style)
+
+
+def response_curve(ds, ax=None, backbone_model=None, title=None):
+    """Roll amplitude against frequency, sweep up and down (jumps marked); optionally the backbone.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Result of :func:`herm_sweep`.
+    ax : matplotlib Axes, optional
+    backbone_model : RollModel, optional
+        Draw its backbone (free undamped roll frequency against amplitude) over the sweep's amplitudes.
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = _axes(ax)
+    multi = "moment" in ds.dims
+    for d, label, sub in _branches(ds):
+        _line(ax, sub, "roll_peak_amplitude", d, label, np.degrees(1.0), multi)
+    if "jump_omega" in ds:
+        for w in np.ravel(ds["jump_omega"].values):
+            if np.isfinite(w):
+                ax.axvline(w, color="0.6", lw=0.8, ls=":")
+    if backbone_model is not None:
+        from .branches import backbone
+
+        top = float(np.nanmax(ds["roll_peak_amplitude"].values))
+        amps = np.linspace(top / 50.0, top, 50)
+        ax.plot(backbone(backbone_model, amps), np.degrees(amps), color="k", lw=0.8, label="backbone")
+    ax.set_xlabel("forcing frequency [rad/s]")
+    ax.set_ylabel("roll amplitude [deg]")
+    ax.set_title(title or "response curve (half peak-to-peak roll)")
+    ax.legend(fontsize="small")
+    return fig
+
+
+def phase_curves(ds, title=None):
+    """Phase shift moment -> roll and phase difference roll -> acceleration [deg] against frequency.
+
+    Both the fundamental-harmonic values (lines) and the peak-lag values (markers) are drawn.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True, constrained_layout=True)
+    multi = "moment" in ds.dims
+    for ax, name, ref in ((axes[0], "phase_shift", 90.0), (axes[1], "phase_difference", 180.0)):
+        for d, label, sub in _branches(ds):
+            style = dict(_STYLE.get(d, {}))
+            color = None if multi else style["color"]
+            ax.plot(sub["omega"], sub[name], ls=style["ls"], color=color, lw=1.0, label=f"{label} (fit)")
+            ax.plot(sub["omega"], sub[f"{name}_peaks"], marker=style["marker"], ls="none", ms=3.0, color=color,
+                    label=f"{label} (peaks)")
+        ax.axhline(ref, color="0.6", lw=0.8, ls=":")
+        ax.set_ylabel(f"{ds[name].attrs.get('long_name', name).split(',')[0]} [deg]")
+    axes[0].legend(fontsize="x-small", ncol=2)
+    axes[1].set_xlabel("forcing frequency [rad/s]")
+    fig.suptitle(title or "phase shift and phase difference")
+    return fig
+
+
+def inertia_curve(ds, ax=None, title=None):
+    """Total inertia estimated at roll peaks against frequency.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, ax = _axes(ax)
+    multi = "moment" in ds.dims
+    for d, label, sub in _branches(ds):
+        _line(ax, sub, "total_inertia", d, label, 1.0, multi)
+    ax.set_xlabel("forcing frequency [rad/s]")
+    ax.set_ylabel(f"total inertia [{ds['total_inertia'].attrs.get('units', '')}]")
+    ax.set_title(title or "total inertia at roll peaks")
+    ax.legend(fontsize="small")
+    return fig
+
+
+def traces(ds, title=None):
+    """Time traces of moment, roll and scaled roll acceleration over the analysed cycles.
+
+    One panel per traced frequency (``herm_sweep(..., trace_omegas=...)``); the moment and the acceleration are
+    scaled to the roll amplitude so that the three phases can be compared by eye; the first direction and moment
+    level of the dataset are drawn.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    if "trace_omega" not in ds.dims:
+        raise ValueError("the sweep has no time traces; run herm_sweep(..., trace_omegas=[...]) to keep some")
+    sub = ds
+    for dim in ("direction", "moment"):
+        if dim in sub.dims:
+            sub = sub.isel({dim: 0})
+    n = sub.sizes["trace_omega"]
+    fig, axes = plt.subplots(n, 1, figsize=(6.4, 2.2 * n + 0.6), squeeze=False, constrained_layout=True)
+    for k, ax in enumerate(axes[:, 0]):
+        tr = sub.isel(trace_omega=k)
+        t = tr["trace_time"].values
+        roll = np.degrees(tr["trace_roll_angle"].values)
+        size = np.nanmax(np.abs(roll)) if np.isfinite(roll).any() else 1.0
+        for name, label, color in (("trace_moment", "moment (scaled)", "C2"),
+                                   ("trace_roll_acceleration", "roll acceleration (scaled)", "C1")):
+            x = tr[name].values
+            peak = np.nanmax(np.abs(x)) if np.isfinite(x).any() and np.nanmax(np.abs(x)) > 0 else 1.0
+            ax.plot(t, x * size / peak, color=color, lw=0.9, label=label)
+        ax.plot(t, roll, color="C0", lw=1.2, label="roll angle [deg]")
+        ax.set_title(f"omega = {float(tr['trace_omega']):.4g} rad/s", fontsize="small")
+        ax.set_ylabel("[deg]")
+    axes[0, 0].legend(fontsize="x-small", ncol=3, loc="upper right")
+    axes[-1, 0].set_xlabel("time since the start of the analysed cycles [s]")
+    fig.suptitle(title or "moment, roll and acceleration over the last cycles")
+    return fig
