@@ -101,3 +101,13 @@ def test_bad_input_of_the_fits():
         fit_response_curve([1.0, 1.1, 1.2, 1.3], [0.1, 0.1, 0.2, 0.1], M0, quadratic=False, sigma=[0.01, 0, 0.01, 0.01])
     with pytest.raises(ValueError, match=r"fitting 2 damping terms needs more than 2 points, got 2"):
         fit_damping([0.1, 0.2], [0.1, 0.2], 1.0)
+
+
+def test_identify_response_curve_is_the_resonance_fit_loaded_on_first_use():
+    import subprocess
+    import sys
+
+    assert sr.identify.response_curve is sr.resonance.fit_response_curve
+    code = "import sys, shiproll.identify; print('shiproll.resonance' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"                 # importing shiproll.identify does not load shiproll.resonance

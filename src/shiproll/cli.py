@@ -9,9 +9,11 @@ import time
 from pathlib import Path
 
 import typer
-from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.table import Table
+
+from ._cli_util import console
+from ._cli_util import fail as _fail
 
 app = typer.Typer(
     help="Ship roll dynamics: impacts against a barrier, sticking, capsize, resonance. "
@@ -21,12 +23,6 @@ app = typer.Typer(
     pretty_exceptions_show_locals=False,
     rich_markup_mode=None,
 )
-console = Console()
-
-
-def _fail(message: str) -> None:
-    console.print(f"[bold red]error:[/] {message}")
-    raise typer.Exit(code=2)
 
 
 def _examples_dir() -> Path:

@@ -79,7 +79,8 @@ def basins(
     import matplotlib.pyplot as plt
 
     from . import basins as bs
-    from .cli import _fail, console
+    from ._cli_util import console
+    from ._cli_util import fail as _fail
     from .scenario import ScenarioError
 
     try:
@@ -123,7 +124,8 @@ def erosion(
     import numpy as np
 
     from . import basins as bs
-    from .cli import _fail, console
+    from ._cli_util import console
+    from ._cli_util import fail as _fail
     from .scenario import ScenarioError
 
     try:
@@ -164,7 +166,8 @@ def bifurcation(
     import numpy as np
 
     from . import basins as bs
-    from .cli import _fail, console
+    from ._cli_util import console
+    from ._cli_util import fail as _fail
     from .scenario import ScenarioError
 
     try:

@@ -14,18 +14,14 @@ import numpy as np
 import typer
 from rich.table import Table
 
+from ._cli_util import fail
+from ._cli_util import num as _num
+
 __all__ = ["register", "analyze", "load_angle_record", "save_figure", "fail"]
 
 
-def fail(message: str) -> None:
-    """Print one sentence as an error and exit with code 2."""
-    from .cli import _fail
-
-    _fail(message)
-
-
 def console():
-    from .cli import console as c
+    from ._cli_util import console as c
 
     return c
 
@@ -58,11 +54,6 @@ def load_angle_record(path: Path, angle_column: str, angle_units: str, time_colu
     except (OSError, ValueError) as exc:
         fail(str(exc))
     return ds.time.values, ds.roll_angle.values, ds
-
-
-def _num(x):
-    x = float(x)
-    return x if math.isfinite(x) else None
 
 
 def analyze(

@@ -12,15 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import typer
-from rich.console import Console
 from rich.table import Table
 
-console = Console()
-
-
-def _fail(message: str) -> None:
-    console.print(f"[bold red]error:[/] {message}")
-    raise typer.Exit(code=2)
+from ._cli_util import console
+from ._cli_util import fail as _fail
+from ._cli_util import num as _num
 
 
 def parse_omegas(text: str) -> np.ndarray:
@@ -44,11 +40,6 @@ def parse_omegas(text: str) -> np.ndarray:
             raise
         raise ValueError(f"--omega {text!r} is not start:stop:step or a comma list of numbers; write e.g. "
                          "0.9:1.7:0.05") from None
-
-
-def _num(x) -> float | None:
-    x = float(x)
-    return x if math.isfinite(x) else None
 
 
 def sweep(

@@ -6,15 +6,30 @@ Each function takes ``ax=`` (a new figure is made when None) and returns the fig
 
 from __future__ import annotations
 
-import numpy as np
+import math
 
 
 def _axes(ax, figsize=(7.0, 3.2)):
     import matplotlib.pyplot as plt
 
     if ax is None:
-        fig, ax = plt.subplots(figsize=figsize, constrained_layout=True)
+        _, ax = plt.subplots(figsize=figsize, constrained_layout=True)
     return ax.figure, ax
+
+
+def _scale(degrees):
+    return (math.degrees(1.0), "deg") if degrees else (1.0, "rad")
+
+
+def _portrait_labels(ax, k, unit, barrier_angle, title):
+    """Barrier line, axis labels and title of a phase portrait (angles scaled by ``k``)."""
+    if barrier_angle is not None:
+        ax.axvline(k * barrier_angle, color="k", lw=1.2, ls="--", label="barrier")
+        ax.legend(loc="upper right", fontsize="small", frameon=False)
+    ax.set_xlabel(f"roll angle [{unit}]")
+    ax.set_ylabel(f"roll velocity [{unit}/s]")
+    if title:
+        ax.set_title(title)
 
 
 def time_history(result, ax=None, degrees=True, barrier=True, title=None):
@@ -32,8 +47,7 @@ def time_history(result, ax=None, degrees=True, barrier=True, title=None):
     matplotlib.figure.Figure
     """
     fig, ax = _axes(ax)
-    k = np.degrees(1.0) if degrees else 1.0
-    unit = "deg" if degrees else "rad"
+    k, unit = _scale(degrees)
     ax.plot(result.t, k * result.phi, lw=0.9, color="C0", label="roll angle")
     imp = result.impacts
     if len(imp):
@@ -61,15 +75,8 @@ def time_history(result, ax=None, degrees=True, barrier=True, title=None):
 def phase_portrait(result, ax=None, degrees=True, title=None, skip=0.0):
     """Roll velocity against roll angle; ``skip`` drops the first seconds (the transient)."""
     fig, ax = _axes(ax, figsize=(4.2, 3.6))
-    k = np.degrees(1.0) if degrees else 1.0
-    unit = "deg" if degrees else "rad"
+    k, unit = _scale(degrees)
     keep = result.t >= result.t[0] + skip
     ax.plot(k * result.phi[keep], k * result.dphi[keep], lw=0.7, color="C0")
-    if result.barrier is not None:
-        ax.axvline(k * result.barrier.angle, color="k", lw=1.2, ls="--", label="barrier")
-        ax.legend(loc="upper right", fontsize="small", frameon=False)
-    ax.set_xlabel(f"roll angle [{unit}]")
-    ax.set_ylabel(f"roll velocity [{unit}/s]")
-    if title:
-        ax.set_title(title)
+    _portrait_labels(ax, k, unit, None if result.barrier is None else result.barrier.angle, title)
     return fig

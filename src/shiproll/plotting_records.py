@@ -7,23 +7,11 @@ matplotlib is imported inside the functions. Angles are drawn in degrees unless 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .plotting import _axes, _portrait_labels, _scale
+
 __all__ = ["overlay", "time_history", "spectrum", "scalogram", "phase_portrait", "impacts", "restitution"]
-
-
-def _axes(ax, figsize=(7.0, 3.2)):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        _, ax = plt.subplots(figsize=figsize, constrained_layout=True)
-    return ax.figure, ax
-
-
-def _scale(degrees):
-    return (math.degrees(1.0), "deg") if degrees else (1.0, "rad")
 
 
 def overlay(t, measured, predicted, ax=None, labels=("measured", "predicted"), title=None, degrees=True,
@@ -134,13 +122,7 @@ def phase_portrait(t, phi, dphi=None, ax=None, title=None, degrees=True, barrier
     phi = np.asarray(phi, dtype=float)
     dphi = np.gradient(phi, np.asarray(t, dtype=float)) if dphi is None else np.asarray(dphi, dtype=float)
     ax.plot(k * phi, k * dphi, lw=0.6, color="C0")
-    if barrier_angle is not None:
-        ax.axvline(k * barrier_angle, color="k", lw=1.2, ls="--", label="barrier")
-        ax.legend(loc="upper right", fontsize="small", frameon=False)
-    ax.set_xlabel(f"roll angle [{unit}]")
-    ax.set_ylabel(f"roll velocity [{unit}/s]")
-    if title:
-        ax.set_title(title)
+    _portrait_labels(ax, k, unit, barrier_angle, title)
     return fig
 
 

@@ -9,6 +9,8 @@
 * :func:`restitution` - the exponential law of SPEC 5 fitted to impacts; ``.law``, ``.random_law(seed)``.
 * :func:`forced` - chosen coefficients fitted between simulated and measured forced roll.
 * :func:`compare` - time-domain, peak-envelope, period and spectral errors of a prediction; ``.plot()``.
+* :func:`response_curve` - an equivalent 1-DOF model fitted to a resonance response curve (the same function
+  as :func:`shiproll.resonance.fit_response_curve`).
 * :mod:`shiproll.identify.synthetic` - simulated records with noise and quantisation, for recovery tests.
 
 Every result carries ``params``, ``stderr``, ``covar``, ``correl``, ``chisqr``, ``redchi``, ``aic``, ``bic``,
@@ -27,10 +29,12 @@ _WHERE = {
     "compare": "comparison", "Comparison": "comparison",
     "FitResult": "fitresult",
 }
+# names that live elsewhere in the package, loaded on first use too: alias -> (module, name there)
+_ALIASES = {"response_curve": ("..resonance", "fit_response_curve")}
 
 __all__ = [
     "roll_decay", "find_release", "restoring_from_capsize", "restoring_from_gz", "wave_components",
-    "restitution", "forced", "compare",
+    "restitution", "forced", "compare", "response_curve",
     "FitResult", "DecayFit", "DecayStart", "RestoringFit", "WaveFit", "RestitutionFit", "ForcedFit", "Comparison",
     "PARTS", "FORCED_PARAMS",
 ]
@@ -41,6 +45,11 @@ def __getattr__(name):
         return importlib.import_module(".synthetic", __name__)
     if name in _WHERE:
         value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    if name in _ALIASES:
+        module, attr = _ALIASES[name]
+        value = getattr(importlib.import_module(module, __name__), attr)
         globals()[name] = value
         return value
     raise AttributeError(f"module 'shiproll.identify' has no attribute {name!r}")

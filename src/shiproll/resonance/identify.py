@@ -19,7 +19,7 @@ from scipy.optimize import least_squares
 
 from .._validation import finite_array, positive_float
 from ..model import RollModel
-from ._fit import ResonanceFit, covariance
+from ..identify.fitresult import FitResult, from_least_squares, from_linear
 
 __all__ = ["DampingFit", "ResponseCurveFit", "fit_damping", "fit_response_curve", "response_amplitude"]
 
@@ -75,7 +75,7 @@ def response_amplitude(omegas, moment, omega_n, zeta=0.0, quadratic_damping=0.0)
     return np.where(finite, a, np.inf) if w.ndim else float(a if finite else np.inf)
 
 
-class ResponseCurveFit(ResonanceFit):
+class ResponseCurveFit(FitResult):
     """Equivalent 1-DOF roll model fitted to a response curve (:func:`fit_response_curve`).
 
     Parameters ``omega_n`` [rad/s], ``zeta`` [1], ``quadratic_damping`` [1/rad] and ``moment`` [1/s^2] (fixed
@@ -98,7 +98,7 @@ class ResponseCurveFit(ResonanceFit):
         return response_amplitude(omegas, p["moment"], p["omega_n"], p["zeta"], p["quadratic_damping"])
 
 
-class DampingFit(ResonanceFit):
+class DampingFit(FitResult):
     """Linear (+ quadratic, + dry-friction) damping fitted to equivalent damping (:func:`fit_damping`).
 
     Parameters ``linear_damping`` ``2 zeta omega_n`` [1/s], ``quadratic_damping`` [1/rad], optionally
@@ -197,8 +197,7 @@ def fit_response_curve(omegas, amplitudes, moment, *, quadratic=True, sigma=None
     sol = least_squares(residual, x0, bounds=(np.zeros(len(names)), np.full(len(names), np.inf)), x_scale=x0,
                         method="trf", xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=2000)
     units = {"omega_n": "rad/s", "zeta": "1", "quadratic_damping": "1/rad", "moment": "1/s^2"}
-    return ResponseCurveFit.build("response_curve", names, sol.x, x0, covariance(sol.jac, sol.fun), sol.fun,
-                                  units, fixed, int(sol.nfev), bool(sol.success), str(sol.message))
+    return from_least_squares(ResponseCurveFit, sol, names, x0, method="response_curve", units=units, fixed=fixed)
 
 
 def _damping_design(amp, w, coulomb):
@@ -256,12 +255,11 @@ def fit_damping(amplitudes, equivalent_damping, omega, *, coulomb=False, omega_n
         beq = beq / positive_float("inertia", inertia)
     design = _damping_design(amp, w, coulomb)
     coef, *_ = np.linalg.lstsq(design, beq, rcond=None)
-    resid = design @ coef - beq
-    cov = covariance(design, resid)
     units = {"linear_damping": "1/s", "quadratic_damping": "1/rad", "coulomb": "1/s^2", "zeta": "1"}
-    fit = DampingFit.build("damping", names, coef, coef, cov, resid, units, {}, 1, True, "linear least squares")
+    fit = from_linear(DampingFit, design, beq, coef, names, method="damping", units=units)
     if omega_n is not None:
         omega_n = positive_float("omega_n", omega_n)
         fit.params["zeta"] = fit.params["linear_damping"] / (2.0 * omega_n)
         fit.stderr["zeta"] = fit.stderr["linear_damping"] / (2.0 * omega_n)
+        fit.derived = ("zeta",)
     return fit

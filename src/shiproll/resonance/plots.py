@@ -38,11 +38,14 @@ def _branches(ds):
             yield str(d), label, sub
 
 
-def _line(ax, sub, name, d, label, scale=1.0, multi=False):
-    style = dict(_STYLE.get(d, {}))
-    if multi:
-        style.pop("color")
-    ax.plot(sub["omega"], scale * sub[name], ms=3.5, lw=1.0, label=label, **style)
+def _branch_lines(ax, ds, name, scale=1.0):
+    """``scale * ds[name]`` against frequency, one line per branch (direction and moment level)."""
+    multi = "moment" in ds.dims
+    for d, label, sub in _branches(ds):
+        style = dict(_STYLE.get(d, {}))
+        if multi:
+            style.pop("color")
+        ax.plot(sub["omega"], scale * sub[name], ms=3.5, lw=1.0, label=label, **style)
 
 
 def response_curve(ds, ax=None, backbone_model=None, title=None):
@@ -62,9 +65,7 @@ def response_curve(ds, ax=None, backbone_model=None, title=None):
     matplotlib.figure.Figure
     """
     fig, ax = _axes(ax)
-    multi = "moment" in ds.dims
-    for d, label, sub in _branches(ds):
-        _line(ax, sub, "roll_peak_amplitude", d, label, np.degrees(1.0), multi)
+    _branch_lines(ax, ds, "roll_peak_amplitude", np.degrees(1.0))
     if "jump_omega" in ds:
         for w in np.ravel(ds["jump_omega"].values):
             if np.isfinite(w):
@@ -118,9 +119,7 @@ def inertia_curve(ds, ax=None, title=None):
     matplotlib.figure.Figure
     """
     fig, ax = _axes(ax)
-    multi = "moment" in ds.dims
-    for d, label, sub in _branches(ds):
-        _line(ax, sub, "total_inertia", d, label, 1.0, multi)
+    _branch_lines(ax, ds, "total_inertia")
     ax.set_xlabel("forcing frequency [rad/s]")
     ax.set_ylabel(f"total inertia [{ds['total_inertia'].attrs.get('units', '')}]")
     ax.set_title(title or "total inertia at roll peaks")
