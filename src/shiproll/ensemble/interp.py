@@ -16,26 +16,38 @@ def hermite(y, m0, z, m1, th):
 
 
 @njit(**_JIT)
+def hermite_slope(y, m0, z, m1, th):
+    """``d/dth`` of :func:`hermite`."""
+    return 6.0 * th * (th - 1.0) * (y - z) + ((3.0 * th - 4.0) * th + 1.0) * m0 + (3.0 * th - 2.0) * th * m1
+
+
+@njit(**_JIT)
 def hermite_root(y, m0, z, m1, level, sgn, ta, tb):
-    """Root of ``sgn (H(th) - level)`` in ``[ta, tb]`` where it goes from >= 0 to < 0 (Illinois), to 1e-13 of the step."""
+    """Root of ``sgn (H(th) - level)`` in ``[ta, tb]`` where it goes from >= 0 to < 0, to 1e-13 of the step.
+
+    Newton's method on the cubic, kept inside the bracket: a Newton step that would leave it is
+    replaced by bisection, and every evaluated point narrows the bracket, so the result is always a
+    sign change of the interpolant. Starts from the secant point of the bracket.
+    """
     ga = sgn * (hermite(y, m0, z, m1, ta) - level)
     gb = sgn * (hermite(y, m0, z, m1, tb) - level)
-    side = 0
+    th = ta + ga * (tb - ta) / (ga - gb) if ga != gb else 0.5 * (ta + tb)
+    if not (ta <= th <= tb):
+        th = 0.5 * (ta + tb)
     for _ in range(100):
-        if tb - ta <= 1e-13:
-            break
-        tm = tb - gb * (tb - ta) / (gb - ga) if ga != gb else 0.5 * (ta + tb)
-        if not (ta < tm < tb):
-            tm = 0.5 * (ta + tb)
-        gm = sgn * (hermite(y, m0, z, m1, tm) - level)
-        if gm < 0.0:
-            tb, gb = tm, gm
-            if side == -1:
-                ga *= 0.5
-            side = -1
+        g = sgn * (hermite(y, m0, z, m1, th) - level)
+        if g < 0.0:
+            tb = th
         else:
-            ta, ga = tm, gm
-            if side == 1:
-                gb *= 0.5
-            side = 1
-    return tb if ga == gb else min(max(ta + ga * (tb - ta) / (ga - gb), ta), tb)
+            ta = th
+        d = sgn * hermite_slope(y, m0, z, m1, th)
+        step = -g / d if d != 0.0 else 2.0
+        if abs(step) <= 1e-13:
+            return min(max(th + step, ta), tb)
+        tn = th + step
+        if not (ta < tn < tb):
+            tn = 0.5 * (ta + tb)
+        if tb - ta <= 1e-13:
+            return tn
+        th = tn
+    return th

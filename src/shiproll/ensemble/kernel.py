@@ -40,9 +40,19 @@ def _g(x, poly, c0, c1, c2, c3, c4, c5, c6, c7, p):
 
 
 @njit(inline="always")
-def _step_lanes(S, poly, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+def _accel_lane(xi, x, v, poly, c0, c1, c2, c3, c4, c5, c6, c7, p, cl, q, b3, m):
+    # damping and friction cl v + q v^2 + b3 v^3 + m, in Horner form (fewer operations in the lane loop)
+    return xi - _g(x, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (((b3 * v + q) * v + cl) * v + m)
+
+
+@njit(inline="always")
+def _step_lanes(S, W, poly, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
     """One RK4 step of every lane, branch-free: commits the flying lanes where nothing happened and
-    flags those that crossed a switching surface (stuck lanes are looked at by :func:`_stuck_lanes`)."""
+    flags those that crossed a switching surface (stuck lanes are looked at by :func:`_stuck_lanes`).
+
+    The stages run as separate loops over the lanes (stage velocities and accelerations kept in the
+    scratch rows ``W``): one lane's step is a long chain of dependent operations, and with the stages
+    split the processor overlaps many lanes of one stage instead of being held up by that chain."""
     c0, c1, c2, c3, c4, c5, c6, c7 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
     cl, b3 = p[C1], p[B3]
     hh = 0.5 * h
@@ -50,24 +60,26 @@ def _step_lanes(S, poly, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
     rev_on = thr_on > 0.0
     phi, v, a, s, qs, ms, fl = S[ln.PHI], S[ln.V], S[ln.A], S[ln.S_], S[ln.QS], S[ln.MS], S[ln.FL]
     tz0, tz1, ta1, flag = S[ln.TZ0], S[ln.TZ1], S[ln.TA1], S[ln.FLAG]
+    v2s, k2s, v3s, k3s, v4s, k4s = W[0], W[1], W[2], W[3], W[4], W[5]
+    for j in range(LANES):
+        v2 = v[j] + hh * a[j]
+        v2s[j] = v2
+        k2s[j] = _accel_lane(xm, phi[j] + hh * v[j], v2, poly, c0, c1, c2, c3, c4, c5, c6, c7, p, cl, qs[j], b3, ms[j])
+    for j in range(LANES):
+        v3 = v[j] + hh * k2s[j]
+        v3s[j] = v3
+        k3s[j] = _accel_lane(xm, phi[j] + hh * v2s[j], v3, poly, c0, c1, c2, c3, c4, c5, c6, c7, p, cl, qs[j], b3, ms[j])
+    for j in range(LANES):
+        v4 = v[j] + h * k3s[j]
+        v4s[j] = v4
+        k4s[j] = _accel_lane(xe, phi[j] + h * v3s[j], v4, poly, c0, c1, c2, c3, c4, c5, c6, c7, p, cl, qs[j], b3, ms[j])
     for j in range(LANES):
         y0 = phi[j]
         y1 = v[j]
         k1 = a[j]
-        q = qs[j]
-        m = ms[j]
-        x2 = y0 + hh * y1
-        v2 = y1 + hh * k1
-        k2 = xm - _g(x2, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v2 + q * v2 * v2 + b3 * v2 * v2 * v2 + m)
-        x3 = y0 + hh * v2
-        v3 = y1 + hh * k2
-        k3 = xm - _g(x3, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v3 + q * v3 * v3 + b3 * v3 * v3 * v3 + m)
-        x4 = y0 + h * v3
-        v4 = y1 + h * k3
-        k4 = xe - _g(x4, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * v4 + q * v4 * v4 + b3 * v4 * v4 * v4 + m)
-        z0 = y0 + h6 * (y1 + 2.0 * v2 + 2.0 * v3 + v4)
-        z1 = y1 + h6 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-        a1 = xe - _g(z0, poly, c0, c1, c2, c3, c4, c5, c6, c7, p) - (cl * z1 + q * z1 * z1 + b3 * z1 * z1 * z1 + m)
+        z0 = y0 + h6 * (y1 + 2.0 * v2s[j] + 2.0 * v3s[j] + v4s[j])
+        z1 = y1 + h6 * (k1 + 2.0 * k2s[j] + 2.0 * k3s[j] + k4s[j])
+        a1 = _accel_lane(xe, z0, z1, poly, c0, c1, c2, c3, c4, c5, c6, c7, p, cl, qs[j], b3, ms[j])
         # velocity reversal: the engine's test, sign of phi' at 1/4, 1/2, 3/4 and the end of the step
         sj = s[j]
         m0 = h * k1
@@ -103,13 +115,13 @@ def _stuck_lanes(S, h, xe, mf):
 
 
 @njit(**_FAST)
-def _steps_poly(S, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
-    _step_lanes(S, True, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+def _steps_poly(S, W, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+    _step_lanes(S, W, True, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
 
 
 @njit(**_FAST)
-def _steps_generic(S, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
-    _step_lanes(S, False, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+def _steps_generic(S, W, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo):
+    _step_lanes(S, W, False, c, p, h, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
 
 
 @njit(**_JIT)
@@ -174,6 +186,7 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
             xm_tab[n] = excitation(t0 + n * dt + 0.5 * dt, p)
             xe_tab[n] = excitation(t0 + (n + 1) * dt, p)
     S = np.zeros((ln.NS, LANES))
+    W = np.empty((6, LANES))  # scratch rows of the lane loop's stages
     traj = np.full(LANES, -1, np.int64)
     kk = np.zeros(LANES, np.int64)
     streak = np.zeros((LANES, max(iset[1], 1)), np.int64)
@@ -219,9 +232,9 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
                 xm = excitation(t + 0.5 * dt, p)
                 xe = excitation(te, p)
             if poly:
-                _steps_poly(S, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                _steps_poly(S, W, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
             else:
-                _steps_generic(S, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                _steps_generic(S, W, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
             if n_stuck > 0:
                 _stuck_lanes(S, dt, xe, p[MF])
             fixed = False
