@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .physics import free_force
 from .rk import dense, step
 
 _JIT = dict(cache=True, nogil=True)
@@ -84,3 +85,37 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
         z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
     z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
     return th, z0, z1
+
+
+@njit(**_JIT)
+def angle_level(which, has_bar, phib, cap_hi, cap_lo):
+    """The angle levels watched inside a step: 0 the barrier, 1 starboard capsize, 2 port capsize.
+
+    Returns ``(active, level, sign)``; the allowed side is ``sign (phi - level) >= 0``.
+    """
+    if which == 0:
+        return has_bar, phib, 1.0
+    if which == 1:
+        return np.isfinite(cap_hi), cap_hi, -1.0
+    return np.isfinite(cap_lo), cap_lo, 1.0
+
+
+@njit(**_JIT)
+def release_time(p, phi, mf, sgn, ta, tb):
+    """First time in ``(ta, tb]`` the at-rest force ``sgn (xi - G(phi)) - M_f`` turns positive.
+
+    Bisection on the exact force (it is cheap and known everywhere), to round-off of ``t``; needs the
+    force to be positive at ``tb``. The result lies on the positive side, so the motion that starts
+    there accelerates away from rest.
+    """
+    if sgn * free_force(ta, phi, p) - mf > 0.0:
+        return ta
+    for _ in range(200):
+        if tb - ta <= 2e-16 * max(abs(ta), abs(tb), 1.0):
+            break
+        tm = 0.5 * (ta + tb)
+        if sgn * free_force(tm, phi, p) - mf > 0.0:
+            tb = tm
+        else:
+            ta = tm
+    return tb

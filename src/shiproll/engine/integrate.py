@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .events import dense_root, g_dense, refine
+from .events import angle_level, dense_root, g_dense, refine, release_time
 from .physics import HASBAR, MF, PHIB, QA, free_force, restitution, rhs, to_physical
 from .rk import dense, error_norm, initial_step, step
 
@@ -85,20 +85,6 @@ def _emit_const(out, je, t_eval, t_end, phi):
         out[je, 2] = 0.0
         je += 1
     return je
-
-
-@njit(**_JIT)
-def _release_time(sys, phi, mf, sgn, ta, tb):
-    """Bisection for the first time the at-rest force leaves the stick band on side ``sgn``."""
-    for _ in range(200):
-        if tb - ta <= 2e-16 * max(abs(ta), abs(tb), 1.0):
-            break
-        tm = 0.5 * (ta + tb)
-        if sgn * free_force(tm, phi, sys) - mf > 0.0:
-            tb = tm
-        else:
-            ta = tm
-    return tb
 
 
 @njit(**_JIT)
@@ -271,8 +257,8 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
                     up = f - mf > 0.0
                     down = (-f - mf > 0.0) and not at_barrier
                     if up or down:
-                        tu = _release_time(sys, p, mf, 1.0, t, tn) if up else tn
-                        td = _release_time(sys, p, mf, -1.0, t, tn) if down else tn
+                        tu = release_time(sys, p, mf, 1.0, t, tn) if up else tn
+                        td = release_time(sys, p, mf, -1.0, t, tn) if down else tn
                         if up and (not down or tu <= td):
                             released = 1.0
                             t_rel = tu
@@ -365,18 +351,9 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, rtol, atol, max_step, t_eval, den
         th_end = min(th_ev, 1.0)
         # angle levels: barrier (from above), capsize on either side; phi is monotone on [0, th_end]
         for which in range(3):
-            if which == 0:
-                if not has_bar:
-                    continue
-                lev, sg = phib, 1.0
-            elif which == 1:
-                if not np.isfinite(cap_hi):
-                    continue
-                lev, sg = cap_hi, -1.0
-            else:
-                if not np.isfinite(cap_lo):
-                    continue
-                lev, sg = cap_lo, 1.0
+            active, lev, sg = angle_level(which, has_bar, phib, cap_hi, cap_lo)
+            if not active:
+                continue
             if form == 0:
                 c_sgn, c_lev = sg, lev
             else:

@@ -13,7 +13,8 @@ single-lane RK4 step to it (one Newton correction for angle levels), applies the
 rules (impact law, Filippov stick band, chattering summed in closed form, capsize) and integrates the
 rest of the step, so the lane arrives at the common time with the others. A velocity reversal takes
 its state from the interpolant itself (4th order, the order of the scheme's global error); the end of
-a stick is located on the engine's ``free_force`` by the Illinois method.
+a stick is located by the engine's own ``release_time`` and the angle levels watched are the engine's
+``angle_level``.
 
 The per-lane state is a float array ``S`` of shape (NS, lanes), one row per quantity below.
 """
@@ -23,7 +24,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..engine.physics import B3, C1, HASBAR, MF, PHIB, QA, excitation, free_force, restitution, restoring
+from ..engine.physics import B3, C1, HASBAR, MF, PHIB, QA, excitation, restitution, restoring
+from ..engine.events import angle_level, release_time
 from .interp import hermite, hermite_root
 
 _JIT = dict(cache=True, nogil=True)
@@ -114,18 +116,9 @@ def _find_event(y0, y1, a0, z0, z1, a1, hs, s, nv, has_bar, phib, cap_hi, cap_lo
     th_end = min(th_ev, 1.0)
     level = 0.0
     for which in range(3):
-        if which == 0:
-            if not has_bar:
-                continue
-            lev, sg = phib, 1.0
-        elif which == 1:
-            if not np.isfinite(cap_hi):
-                continue
-            lev, sg = cap_hi, -1.0
-        else:
-            if not np.isfinite(cap_lo):
-                continue
-            lev, sg = cap_lo, 1.0
+        active, lev, sg = angle_level(which, has_bar, phib, cap_hi, cap_lo)
+        if not active:
+            continue
         g_end = sg * ((hermite(y0, hs * y1, z0, hs * z1, th_end) if th_end < 1.0 else z0) - lev)
         if g_end < 0.0:
             th = hermite_root(y0, hs * y1, z0, hs * z1, lev, sg, 0.0, th_end)
@@ -167,35 +160,6 @@ def _impact(j, S, t, xt, p, chatter_h):
 
 
 @njit(**_JIT)
-def _release(p, phi, mf, sgn, ta, tb):
-    """First time in ``(ta, tb]`` the at-rest force ``sgn (xi - G(phi)) - M_f`` turns positive (Illinois
-    on the engine's ``free_force``; bracketed: negative at ``ta``, positive at ``tb``)."""
-    ga = sgn * free_force(ta, phi, p) - mf
-    gb = sgn * free_force(tb, phi, p) - mf
-    if ga > 0.0:
-        return ta
-    side = 0
-    for _ in range(60):
-        if tb - ta <= 1e-14 * max(abs(tb), 1.0):
-            break
-        tm = tb - gb * (tb - ta) / (gb - ga) if gb != ga else 0.5 * (ta + tb)
-        if not (ta < tm < tb):
-            tm = 0.5 * (ta + tb)
-        gm = sgn * free_force(tm, phi, p) - mf
-        if gm > 0.0:
-            tb, gb = tm, gm
-            if side == -1:
-                ga *= 0.5
-            side = -1
-        else:
-            ta, ga = tm, gm
-            if side == 1:
-                gb *= 0.5
-            side = 1
-    return tb
-
-
-@njit(**_JIT)
 def _stuck(j, S, t, te, xe, p):
     """A stuck lane over ``[t, te]``: returns the time it leaves the stick (``te`` if it does not)."""
     hold = S[HOLD, j]
@@ -218,8 +182,8 @@ def _stuck(j, S, t, te, xe, p):
     if not (up or down):
         S[PSTK, j] += te - t
         return te
-    tu = _release(p, phi, mf, 1.0, t, te) if up else te
-    td = _release(p, phi, mf, -1.0, t, te) if down else te
+    tu = release_time(p, phi, mf, 1.0, t, te) if up else te
+    td = release_time(p, phi, mf, -1.0, t, te) if down else te
     d = 1.0 if up and (not down or tu <= td) else -1.0
     t_rel = tu if d > 0.0 else td
     S[PSTK, j] += t_rel - t
