@@ -34,13 +34,18 @@ def _capsize_limits(model, capsize_angle):
     return hi, lo
 
 
-def _check_problem(model, excitation, barrier, y0, t_span, t_eval, rtol, atol, max_step, formulation):
+def check_system(model, excitation, barrier) -> None:
+    """Refuse anything but a RollModel, a shiproll excitation (or None) and a Barrier (or None)."""
     if not isinstance(model, RollModel):
         raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
     if excitation is not None and not isinstance(excitation, Excitation):
         raise TypeError(f"excitation must be a shiproll excitation (e.g. sr.HarmonicMoment) or None, got {type(excitation).__name__}")
     if barrier is not None and not isinstance(barrier, Barrier):
         raise TypeError(f"barrier must be a shiproll.Barrier or None, got {type(barrier).__name__}")
+
+
+def _check_problem(model, excitation, barrier, y0, t_span, t_eval, rtol, atol, max_step, formulation):
+    check_system(model, excitation, barrier)
     y0 = finite_array("y0", y0)
     if y0.shape != (2,):
         raise ValueError(f"y0 must be (roll angle [rad], roll velocity [rad/s]), got {y0.size} values")

@@ -13,10 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import finite_float
-from ..barrier import Barrier
 from ..engine.pack import pack_system
-from ..excitation import Excitation
-from ..model import RollModel
+from ..simulate import check_system
 from . import kernel as kn
 
 
@@ -71,15 +69,6 @@ class Systems:
     @property
     def n(self) -> int:
         return self.P.shape[0]
-
-
-def check_system(model, excitation, barrier):
-    if not isinstance(model, RollModel):
-        raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
-    if excitation is not None and not isinstance(excitation, Excitation):
-        raise TypeError(f"excitation must be a shiproll excitation or None, got {type(excitation).__name__}")
-    if barrier is not None and not isinstance(barrier, Barrier):
-        raise TypeError(f"barrier must be a shiproll.Barrier or None, got {type(barrier).__name__}")
 
 
 def pack_systems(items, *, steps_per_period=None, period=None, phase=0.0, capsize_angle=None) -> Systems:
