@@ -14,26 +14,27 @@ from .._validation import finite_array
 __all__ = ["spectrum"]
 
 
-def uniform_record(t, x, *, rtol: float = 0.01, min_size: int = 4) -> tuple[np.ndarray, np.ndarray, float]:
-    """Validate a record ``(t, x)`` and return it as arrays with its sampling interval ``dt`` [s].
+def uniform_record(t, x, *, name: str = "x", rtol: float = 0.01, min_size: int = 4,
+                   uniform: bool = True) -> tuple[np.ndarray, np.ndarray, float]:
+    """Validate a record ``(t, x)`` and return it as arrays with its (median) sampling interval ``dt`` [s].
 
-    The intervals must all lie within ``rtol`` (relative) of their median, as for the KVLCC2 records whose
-    clock jitters by about 1e-5 s at 100 Hz.
+    ``name`` is how messages call ``x``. With ``uniform`` the intervals must all lie within ``rtol``
+    (relative) of their median, as for the KVLCC2 records whose clock jitters by about 1e-5 s at 100 Hz.
     """
     t = finite_array("t", t, min_size=min_size)
-    x = finite_array("x", x, min_size=min_size)
+    x = finite_array(name, x, min_size=min_size)
     if t.shape != x.shape:
-        raise ValueError(f"t and x must have the same length, got {t.size} and {x.size}; pass matching arrays")
+        raise ValueError(f"t and {name} must have the same length, got {t.size} and {x.size}; pass matching arrays")
     steps = np.diff(t)
     if (steps <= 0).any():
         i = int(np.flatnonzero(steps <= 0)[0]) + 1
         raise ValueError(f"t must increase strictly, but t[{i}]={t[i]} follows t[{i - 1}]={t[i - 1]}; sort the record")
     dt = float(np.median(steps))
     dev = np.abs(steps - dt) / dt
-    if dev.max() > rtol:
+    if uniform and dev.max() > rtol:
         i = int(np.argmax(dev > rtol))
         raise ValueError(
-            f"t is not uniformly sampled: t[{i + 1}] - t[{i}] = {steps[i]:g} s against a median of {dt:g} s; "
+            f"t is not uniformly sampled (t[{i + 1}] - t[{i}] = {steps[i]:g} s against a median of {dt:g} s); "
             f"resample the record first (shiproll.io.read_record(..., resample=True) or numpy.interp)"
         )
     return t, x, dt
