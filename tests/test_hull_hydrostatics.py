@@ -145,8 +145,11 @@ def test_rounded_sections_keep_the_area_where_lewis_folds():
     hull = Hull.from_sections(table, depth=30.0)
     s = hull.sections
     assert s.form == ("rounded", "rounded")
-    np.testing.assert_allclose(s.area, sigma * B * T, rtol=1e-3)
-    assert np.all(np.isfinite(s.bilge_radius)) and np.all(s.bilge_radius < 3.0)
+    np.testing.assert_allclose(s.area, sigma * B * T, rtol=1e-12)  # the table's own stations
+    assert np.all(np.isnan(s.bilge_radius))  # the table gives none; Ikeda's rule finds the one of the area
+    from shiproll.hull.damping.sections import bilge_radius
+
+    assert np.all(bilge_radius(s) < 3.0)
     # the mesh has the same section: cut it
     from shiproll.hull.cuts import cut_sections
 

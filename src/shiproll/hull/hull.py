@@ -12,6 +12,27 @@ from . import hydrostatics as hs
 from .mesh import checked_surface, read
 from .sections import Sections, loft, read_table
 
+def _warn_radii(st, name):
+    """Warn where a table's bilge radius does not give its station's area (the loft keeps the area)."""
+    from .sections import radius_for_area
+
+    given = np.asarray(st["bilge_radius"], float)
+    implied = np.array([radius_for_area(b, d, a) for b, d, a in zip(st["beam"], st["draught"], st["area"])])
+    off = np.isfinite(given) & (np.abs(implied - given) > 0.01 * given)
+    if off.any():
+        import warnings
+
+        rows = ", ".join(f"x = {x:g} m: {g:.4g} m given, {r:.4g} m from the area"
+                         for x, g, r in zip(st["x"][off], given[off], implied[off]))
+        warnings.warn(f"{name}: the bilge radii of {int(off.sum())} stations do not give their areas ({rows}); the "
+                      "loft keeps the areas, Ikeda's damping uses the radii given", UserWarning, stacklevel=3)
+
+
+# the hydrostatic surface of a hull from sections: stations every quarter of the table's spacing (beam,
+# draught and area linear in between, as the trapezoidal volume of the table has them), at least this girth
+HYDROSTATIC_SUBDIVISION = 4
+HYDROSTATIC_GIRTH = 24
+
 
 @dataclass(frozen=True)
 class Hull:
@@ -29,7 +50,12 @@ class Hull:
         Design draught [m] (the waterline ``z = draught``) where known.
     name : str
     panels : ndarray of int, shape (p, 4)
-        The faces as read or generated (quads, triangles repeating their last vertex), for the BEM.
+        The faces as read or generated (quads, triangles repeating their last vertex), for the BEM; they index
+        ``bem_vertices`` where that is given, else ``vertices``.
+    bem_vertices : ndarray, shape (q, 3), optional
+        A hull from a section table keeps two surfaces: the panels the BEM solves on (``n_girth``, ``n_length``)
+        and a finer loft of the same stations for hydrostatics and GZ (``vertices``, ``triangles``), so that
+        only BEM results depend on the panel count.
     lpp : float or None
         Length between perpendiculars [m] where given; :attr:`length` falls back on the waterline length.
 
@@ -48,6 +74,7 @@ class Hull:
     panels: np.ndarray | None = field(default=None, repr=False, compare=False)
     lpp: float | None = None
     _sections: Sections | None = field(default=None, repr=False, compare=False)
+    bem_vertices: np.ndarray | None = field(default=None, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     # ------------------------------------------------------------------ constructors
@@ -103,34 +130,59 @@ class Hull:
         lpp : float, optional
             Length between perpendiculars [m] (default: from the first to the last station).
         n_girth, n_freeboard : int
-            Panels per half-section below and above the waterline.
+            BEM panels per half-section below and above the waterline.
         n_length : int, optional
-            Stations of the mesh after interpolating the offsets (default: the table's).
+            Stations of the BEM mesh, the table's among them, beam, draught and area interpolated linearly
+            between them (default: the table's).
         form : {"auto", "lewis", "rounded"}
             Section form (see :mod:`shiproll.hull.sections`): ``"auto"`` uses a rounded rectangle where a bilge
             radius is given, a Lewis form where it is fair, a rounded rectangle keeping the area where not.
 
         The design draught is the largest station draught; the deepest keel is at z = 0.
+
+        The stations (:attr:`sections`, what Ikeda's damping integrates over) are the table's own. Every
+        lofted station keeps its area, beam and draught exactly (:func:`~shiproll.hull.sections.loft`).
+        Hydrostatics and GZ are computed on a finer loft of the same stations (every quarter of the table's
+        spacing, at least :data:`HYDROSTATIC_GIRTH` panels a half-section), whose volume is within a few
+        1e-4 of the table's trapezoidal volume; only the BEM uses the ``n_girth`` x ``n_length`` panels, so
+        only BEM results change with them.
+
+        Examples
+        --------
+        >>> h = Hull.from_sections({"x": [0.0, 10.0], "beam": [4.0, 4.0], "draught": [2.0, 2.0],
+        ...                         "area": [7.0, 7.0], "bilge_radius": [1.53, 1.53]}, depth=3.0, n_girth=12)
+        >>> round(float(h.hydrostatics()["displacement_volume"]), 9)  # the table's 10 m x 7 m^2, whatever n_girth
+        70.0
         """
         st = read_table(table)
         draught = float(st["draught"].max())
         depth = 1.5 * draught if depth is None else positive_float("depth", depth)
         if depth <= draught:
             raise ValueError(f"depth={depth:g} m must be above the draught {draught:g} m; give the deck height above the keel")
-        v, tri, sec = loft(st, draught=draught, depth=depth, n_girth=int(n_girth), n_freeboard=int(n_freeboard),
-                           form=form, n_length=n_length)
-        dip = -float(v[:, 2].min())
-        if dip > 1e-9 * draught:
+        _warn_radii(st, name)
+        n_girth = int(n_girth)
+        fine_stations = max(HYDROSTATIC_SUBDIVISION * (st["x"].size - 1) + 1, int(n_length or 0))
+        surfaces = []
+        for girth, stations in ((max(n_girth, HYDROSTATIC_GIRTH), fine_stations), (n_girth, n_length)):
+            v, tri, sec = loft(st, draught=draught, depth=depth, n_girth=girth, n_freeboard=int(n_freeboard),
+                               form=form, n_length=stations)
+            surfaces.append((v, tri))
+        (vh, th), (vb, tb) = surfaces
+        zh, zb = float(vh[:, 2].min()), float(vb[:, 2].min())
+        if min(zh, zb) < -1e-9 * draught:
             import warnings
 
             warnings.warn(
-                f"the section forms dip {dip:.4g} m below the keel (Lewis forms with an area coefficient near 1); "
-                "the keel is moved to the lowest point and the waterline kept where the table has it; "
+                f"the section forms dip {-min(zh, zb):.4g} m below the keel (Lewis forms with an area coefficient "
+                "near 1); the keel is moved to the lowest point and the waterline kept where the table has it; "
                 "use form='auto' or give bilge radii",
                 UserWarning, stacklevel=2)
-            draught += dip
-        v, tri, pan = checked_surface(v, tri, source=name)
-        return cls(v, tri, draught, name, pan, None if lpp is None else positive_float("lpp", lpp), sec)
+        draught -= min(zh, 0.0)
+        v, tri, _ = checked_surface(vh, th, source=name)  # keel at z = 0: the hydrostatic surface's lowest point
+        vb, _, pan = checked_surface(vb, tb, source=name)
+        vb = vb + [0.0, 0.0, zb - zh]  # the BEM panels in the same axes
+        return cls(v, tri, draught, name, pan, None if lpp is None else positive_float("lpp", lpp), sec,
+                   bem_vertices=vb)
 
     @classmethod
     def box(cls, length, beam, depth, *, draught=None, n=(10, 8, 6), name="box barge") -> "Hull":
@@ -168,8 +220,13 @@ class Hull:
 
     @property
     def n_panels(self) -> int:
-        """Number of triangles of the mesh."""
+        """Number of triangles of the surface that hydrostatics and GZ integrate over."""
         return int(len(self.triangles))
+
+    @property
+    def n_bem_panels(self) -> int:
+        """Number of panels the BEM is given (before it keeps the wetted ones)."""
+        return int(len(self.panels)) if self.panels is not None else self.n_panels
 
     @property
     def depth(self) -> float:
@@ -224,6 +281,8 @@ class Hull:
         h.update(np.ascontiguousarray(self.triangles, dtype=np.int64).tobytes())
         if self.panels is not None:
             h.update(np.ascontiguousarray(self.panels, dtype=np.int64).tobytes())
+        if self.bem_vertices is not None:
+            h.update(np.round(self.bem_vertices, 9).tobytes())
         return h.hexdigest()
 
     def to_capytaine(self):
@@ -232,7 +291,8 @@ class Hull:
         import capytaine as cpt
 
         faces = self.panels if self.panels is not None else self.triangles[:, [0, 1, 2, 2]]
-        return cpt.Mesh(self.vertices, faces, name=self.name, auto_check=False)
+        verts = self.vertices if self.bem_vertices is None else self.bem_vertices
+        return cpt.Mesh(verts, faces, name=self.name, auto_check=False)
 
     # ------------------------------------------------------------------ hydrostatics
     def _check_draught(self, draught) -> float:

@@ -240,11 +240,96 @@ def radius_for_area(beam, draught, area):
     return r if r <= min(0.5 * beam, draught) else math.nan
 
 
-def _resample(y, depth, n):
-    """``n + 1`` points spread evenly by arc length along a polyline."""
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(depth)))])
-    u = np.linspace(0.0, s[-1], n + 1)
-    return np.interp(u, s, y), np.interp(u, s, depth)
+def _split(lengths, n):
+    """Panels for each piece of a contour: one on every piece of positive length, then each further panel to
+    the piece whose panels are longest (so the longest panel is as short as it can be); none on a piece of
+    zero length."""
+    lengths = np.asarray(lengths, float)
+    live = lengths > 0.0
+    if n < int(live.sum()):
+        raise ValueError(f"n={n} panels cannot cover the {int(live.sum())} pieces of the section; give n >= {int(live.sum())}")
+    out = live.astype(int)
+    for _ in range(n - int(out.sum())):
+        out[int(np.argmax(np.where(live, lengths / np.maximum(out, 1), -1.0)))] += 1
+    return out
+
+
+def rounded_panels(beam, draught, radius, n):
+    """Half-section of a rounded rectangle as ``n`` panels, keel to waterline, with the area of the exact form.
+
+    The panels are shared between bottom, bilge arc and side (one on each piece of positive length, then
+    each further one to the piece whose panels are longest). The bilge's nodes, its two tangent points
+    included, lie on a circle of the radius ``rho`` for which the polygon has the area of the rounded
+    rectangle of radius ``r``: with ``m`` chords on the arc the polygon cuts ``rho^2 (1 - (m/2) sin(pi/(2m)))``
+    from each corner, the exact form ``r^2 (1 - pi/4)``. The bottom stays flat at the draught and the side
+    vertical at the half beam, so beam, draught and area are exact at every ``n`` (an inscribed polygon
+    resampled evenly along the girth misses the tangent points and cuts the bilge).
+
+    Returns
+    -------
+    (y, depth) : ndarrays of shape (n + 1,)
+        Half-breadth [m] and depth below the waterline [m].
+
+    Examples
+    --------
+    >>> y, d = rounded_panels(2.0, 1.0, 0.5, 6)
+    >>> area = 2.0 * float(np.sum(0.5 * (y[1:] + y[:-1]) * (d[:-1] - d[1:])))
+    >>> round(area, 12) == round(rounded_area(2.0, 1.0, 0.5), 12)
+    True
+    """
+    b = 0.5 * beam
+    r = min(max(radius, 0.0), b, draught)
+    nb, na, ns = _split([b - r, 0.5 * math.pi * r, draught - r], int(n))
+    rho = r * math.sqrt((1.0 - math.pi / 4.0) / (1.0 - 0.5 * na * math.sin(0.5 * math.pi / na))) if na else 0.0
+    lb = b - rho
+    th = np.linspace(0.0, 0.5 * math.pi, na + 1)
+    y = np.concatenate([np.linspace(0.0, lb, nb + 1), (lb + rho * np.sin(th))[1:], np.full(ns, b)])
+    depth = np.concatenate([np.full(nb + 1, draught), (draught - rho + rho * np.cos(th))[1:],
+                            np.linspace(draught - rho, 0.0, ns + 1)[1:]])
+    return y, depth
+
+
+def _half_area(y, depth):
+    """Area between a half-section polygon (keel to waterline) and the centre plane [m^2]."""
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * (depth[:-1] - depth[1:])))
+
+
+def _lewis_panels(beam, draught, sigma, n):
+    """``n + 1`` points of a Lewis form, keel to waterline, spread evenly by arc length, with its area.
+
+    The nodes are placed on the curve, then the interior ones are moved out along the curve's normal, each in
+    proportion to the chord sags beside it, until the polygon has the form's area (keel and waterline points
+    stay, so draught and beam are exact). A form that is not fair (:func:`lewis_is_fair`: it folds back or
+    leaves the box ``B x T``) keeps its nodes on the curve.
+    """
+    M, a1, a3 = lewis_coefficients(beam, draught, sigma)
+    t = np.linspace(0.0, 0.5 * math.pi, 64 * n + 1)
+    yf, df = lewis_points(M, a1, a3, t)
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(yf), np.diff(df)))])
+    y, depth = lewis_points(M, a1, a3, np.interp(np.linspace(0.0, s[-1], n + 1), s, t))
+    target = 0.5 * sigma * beam * draught  # half the area of the station
+    if n < 2 or not lewis_is_fair(beam, draught, sigma):
+        return y, depth
+    # outward normal of the contour at the interior nodes (the curve runs from the keel up to the waterline)
+    ty, td = y[2:] - y[:-2], depth[2:] - depth[:-2]
+    norm = np.hypot(ty, td)
+    ny, nd = -td / norm, ty / norm
+    chord = np.hypot(np.diff(y), np.diff(depth))
+    weight = chord[:-1] ** 2 + chord[1:] ** 2  # the sags grow with the chords' squares
+    inner = (slice(1, -1),)
+    free = np.ones(n - 1, dtype=bool)  # nodes not yet held at the keel's depth or the half beam
+    for _ in range(8):
+        deficit = target - _half_area(y, depth)
+        gain = 0.5 * float(np.sum((weight * (chord[:-1] + chord[1:]))[free]))
+        if gain <= 0.0 or abs(deficit) <= 1e-13 * target:
+            break
+        step = np.where(free, deficit / gain * weight, 0.0)
+        y[inner] += step * ny
+        depth[inner] += step * nd
+        free &= (y[inner] < 0.5 * beam) & (depth[inner] < draught)
+        np.clip(y, 0.0, 0.5 * beam, out=y)
+        np.clip(depth, 0.0, draught, out=depth)
+    return y, depth
 
 
 def _keeps_area(beam, draught, area, radius) -> bool:
@@ -265,14 +350,17 @@ def section_contour(beam, draught, area, radius=math.nan, *, form="auto", n=32, 
         Bilge radius [m]; NaN where unknown.
     form : {"auto", "exact", "lewis", "rounded"}
         ``"auto"`` (lofting): the rounded rectangle where a bilge radius that fits is given; else the
-        Lewis form if it is fair; else the rounded rectangle with the radius that keeps the area.
+        Lewis form if it is fair; else the rounded rectangle. The rounded rectangle always takes the radius
+        that keeps the area (:func:`radius_for_area`; the table's own where the table is consistent), so
+        every lofted station has its area.
         ``"exact"`` (Ikeda's strip computations): the rounded rectangle only where the radius fits and
         gives exactly the area, else the Lewis form, fair or not. ``"lewis"``, ``"rounded"``: that form.
     n : int
         Panels on the half-section (``n + 1`` points).
     resample : bool
-        True: points evenly spread by arc length along the whole contour (a mesh). False: the rounded
-        rectangle evenly by arc length on the exact curve, the Lewis form evenly in its mapping angle.
+        True (a mesh): the rounded rectangle as :func:`rounded_panels` (nodes at the bilge arc's tangent
+        points), the Lewis form evenly by arc length, every point on the exact curve. False (Ikeda's strip
+        computations): the rounded rectangle evenly by arc length, the Lewis form evenly in its mapping angle.
 
     Examples
     --------
@@ -284,30 +372,32 @@ def section_contour(beam, draught, area, radius=math.nan, *, form="auto", n=32, 
         raise ValueError(f"form={form!r} is not known; use 'auto', 'exact', 'lewis' or 'rounded'")
     sigma = area / (beam * draught)
     fits = math.isfinite(radius) and 0 <= radius <= min(0.5 * beam, draught)
-    m = 4 * n if resample else n
 
-    def finish(y, d, used, r):
-        if resample:
-            y, d = _resample(y, d, n)
-        return y, d, used, r
+    def rounded(r):
+        y, d = rounded_panels(beam, draught, r, n) if resample else rounded_contour(beam, draught, r, n, corners=False)
+        return y, d, "rounded", r
+
+    def lewis():
+        y, d = _lewis_panels(beam, draught, sigma, n) if resample else lewis_contour(beam, draught, sigma, n)
+        return y, d, "lewis", math.nan
 
     if form == "exact":
-        if _keeps_area(beam, draught, area, radius):
-            return finish(*rounded_contour(beam, draught, radius, m, corners=resample), "rounded", radius)
-        return finish(*lewis_contour(beam, draught, sigma, m), "lewis", math.nan)
+        return rounded(radius) if _keeps_area(beam, draught, area, radius) else lewis()
     if form == "rounded" or (form == "auto" and fits):
-        r = radius if fits else radius_for_area(beam, draught, area)
-        if not math.isfinite(r):
+        r = radius_for_area(beam, draught, area)  # the area rules; a given radius only chooses the form
+        if math.isfinite(r):
+            return rounded(r)
+        if form == "rounded":
             raise ValueError(
                 f"no rounded rectangle of beam {beam:g} m and draught {draught:g} m has the area {area:g} m^2; "
                 "use form='lewis' for this station"
             )
-        return finish(*rounded_contour(beam, draught, r, m, corners=resample), "rounded", r)
+        return lewis()
     if form == "auto" and not lewis_is_fair(beam, draught, sigma):
         r = radius_for_area(beam, draught, area)
         if math.isfinite(r):
-            return finish(*rounded_contour(beam, draught, r, m, corners=resample), "rounded", r)
-    return finish(*lewis_contour(beam, draught, sigma, m), "lewis", math.nan)
+            return rounded(r)
+    return lewis()
 
 
 def both_sides(y, depth):
@@ -453,8 +543,38 @@ def read_sections(table, *, length=None) -> Sections:
 
 
 # ---------------------------------------------------------------------------------- lofting
+def stations_between(stations: dict, n_length=None) -> dict:
+    """The table's stations and, between them, stations whose beam, draught and area vary linearly in x.
+
+    ``n_length`` stations in all (default: the table's), the table's own among them; the extra ones are
+    shared between the intervals in proportion to their lengths. An interpolated station has a bilge radius
+    (interpolated too) only between two stations that have one, so the form stays a rounded rectangle there;
+    elsewhere it takes the form its own area calls for. The sectional area curve is thus piecewise linear
+    between the table's stations - the curve whose integral is the trapezoidal volume of the table.
+
+    Examples
+    --------
+    >>> st = {"x": np.array([0.0, 10.0]), "beam": np.array([2.0, 4.0]), "draught": np.array([1.0, 1.0]),
+    ...       "area": np.array([1.5, 3.5]), "bilge_radius": np.array([np.nan, np.nan])}
+    >>> stations_between(st, 3)["area"].tolist()
+    [1.5, 2.5, 3.5]
+    """
+    xs = np.asarray(stations["x"], float)
+    if n_length is None or int(n_length) <= xs.size:
+        return {k: np.asarray(stations[k], float) for k in ("x", "beam", "draught", "area", "bilge_radius")}
+    per = _split(np.diff(xs), int(n_length) - 1)
+    x = np.concatenate([np.linspace(xs[i], xs[i + 1], per[i] + 1)[:-1] for i in range(xs.size - 1)] + [xs[-1:]])
+    out = {k: np.interp(x, xs, np.asarray(stations[k], float)) for k in ("beam", "draught", "area")}
+    radius = np.interp(x, xs, np.asarray(stations["bilge_radius"], float))  # NaN next to a station without one
+    return dict(out, x=x, bilge_radius=radius)
+
+
 def loft(stations: dict, *, draught, depth, n_girth=24, n_freeboard=4, form="auto", n_length=None):
     """A closed, outward-oriented triangle mesh through section contours, flat end caps, wall-sided above water.
+
+    Every station of the mesh has the area, beam and draught it is given (:func:`rounded_panels`, and Lewis
+    forms corrected to their area), so the mesh's volume converges to the trapezoidal volume of the table as
+    stations are added (``n_length``) and does not depend on ``n_girth`` beyond the sags of Lewis forms.
 
     Parameters
     ----------
@@ -469,29 +589,24 @@ def loft(stations: dict, *, draught, depth, n_girth=24, n_freeboard=4, form="aut
     n_freeboard : int
         Panels on each side between the waterline and the deck.
     n_length : int, optional
-        Number of stations after linear interpolation of the offsets (default: the table's).
+        Stations of the mesh (:func:`stations_between`; default: the table's).
 
     Returns
     -------
     (vertices, panels (quads, triangles repeating their last vertex), Sections)
+        The sections are the table's own stations, not the mesh's.
     """
-    xs = stations["x"]
-    ys, zs, forms, radii = [], [], [], []
-    for i in range(xs.size):
-        y, d, f, r = section_contour(stations["beam"][i], stations["draught"][i], stations["area"][i],
+    table = stations
+    stations = stations_between(table, n_length)
+    xs_mesh = stations["x"]
+    ys, zs, forms = [], [], []
+    for i in range(xs_mesh.size):
+        y, d, f, _ = section_contour(stations["beam"][i], stations["draught"][i], stations["area"][i],
                                      stations["bilge_radius"][i], form=form, n=n_girth)
         ys.append(y)
         zs.append(draught - d)
         forms.append(f)
-        radii.append(r)
     ys, zs = np.array(ys), np.array(zs)  # (n_st, n_girth + 1): keel centre to waterline
-    if n_length is not None and n_length > xs.size:
-        xn = np.linspace(xs[0], xs[-1], int(n_length))
-        ys = np.array([np.interp(xn, xs, ys[:, j]) for j in range(ys.shape[1])]).T
-        zs = np.array([np.interp(xn, xs, zs[:, j]) for j in range(zs.shape[1])]).T
-        xs_mesh = xn
-    else:
-        xs_mesh = xs
     # a full ring per station: keel centre -> port (y > 0) up to the deck -> deck centre -> starboard -> back
     fb = np.linspace(draught, depth, n_freeboard + 1)[1:]
     port_y = np.concatenate([ys, np.repeat(ys[:, -1:], n_freeboard, axis=1), np.zeros((len(xs_mesh), 1))], axis=1)
@@ -525,18 +640,9 @@ def loft(stations: dict, *, draught, depth, n_girth=24, n_freeboard=4, form="aut
 
     if closed_volume(verts[triangulate(tris)]) < 0:
         tris = tris[:, ::-1]
-    sec = Sections(x=xs.copy(), beam=stations["beam"].copy(), draught=stations["draught"].copy(),
-                   area=_contour_areas(stations, form, n_girth), bilge_radius=np.array(radii, float),
-                   form=tuple(forms))
+    # the stations are the table's own (area, bilge radius, draught as given), whatever the mesh's polygons
+    keep = np.searchsorted(xs_mesh, table["x"])
+    sec = Sections(x=np.array(table["x"], float), beam=np.array(table["beam"], float),
+                   draught=np.array(table["draught"], float), area=np.array(table["area"], float),
+                   bilge_radius=np.array(table["bilge_radius"], float), form=tuple(forms[i] for i in keep))
     return verts, tris, sec
-
-
-def _contour_areas(stations, form, n_girth):
-    """Area of the lofted half-contours, both sides [m^2] (what the mesh really has at each station)."""
-    out = []
-    for i in range(stations["x"].size):
-        y, d, _, _ = section_contour(stations["beam"][i], stations["draught"][i], stations["area"][i],
-                                     stations["bilge_radius"][i], form=form, n=n_girth)
-        # area between the contour and the waterline: int y d(depth) from depth T to 0
-        out.append(2.0 * float(np.sum(0.5 * (y[1:] + y[:-1]) * (d[:-1] - d[1:]))))
-    return np.array(out)
