@@ -59,9 +59,8 @@ I5 = 8
 
 
 def model_sections() -> Sections:
-    s = read_sections(SECTIONS, length=LPP)
-    k = SCALE
-    return Sections(s.x / k, s.beam / k, s.draught / k, s.area / k ** 2, s.bilge_radius / k, length=LPP / k)
+    """The table's 21 stations at model scale, bilge radii included (what ``model_hull(...).sections`` holds)."""
+    return read_sections(SECTIONS, length=LPP).scaled(1.0 / SCALE)
 
 
 def record_path(folder: Path, run: str) -> Path:
@@ -70,22 +69,19 @@ def record_path(folder: Path, run: str) -> Path:
     return plain if plain.is_file() else plain.with_name(plain.name + ".gz")
 
 
-def model_hull(mesh="medium", table_radius=False):
+def model_hull(mesh="medium", table_radius=True):
     """The model hull (1:68) lofted through the 21 stations; ``mesh`` a key of :data:`MESHES` or (n_girth, n_length).
 
-    ``table_radius``: give the loft the table's bilge radii (``r_b / sqrt(2)`` where it fits, as the damping
-    sections read them) instead of letting it choose Lewis or rounded forms from the areas alone.
+    ``table_radius=False``: loft forms chosen from the areas alone (no bilge radii) instead of the table's bilge
+    radii (``r_b / sqrt(2)`` where it fits). Either way the hull's sections are the table's stations.
     """
     from shiproll.hull import Hull
 
     n_girth, n_length = MESHES[mesh] if isinstance(mesh, str) else mesh
-    raw = np.genfromtxt(SECTIONS, delimiter=";", names=True)
-    table = {"x": raw["x"] / SCALE, "beam": raw["b"] / SCALE, "draught": raw["t"] / SCALE,
-             "area": raw["area"] / SCALE ** 2}
+    sec = model_sections()
+    table = {"x": sec.x, "beam": sec.beam, "draught": sec.draught, "area": sec.area}
     if table_radius:
-        sec = model_sections()
-        table = {"x": sec.x, "beam": sec.beam, "draught": sec.draught, "area": sec.area,
-                 "bilge_radius": sec.bilge_radius}
+        table["bilge_radius"] = sec.bilge_radius
     return Hull.from_sections(table, depth=DEPTH / SCALE, lpp=LPP / SCALE, n_girth=n_girth, n_length=n_length,
                               name="KVLCC2 model 1:68")
 
@@ -466,8 +462,8 @@ def main(argv=None) -> int:
         direct, haskind = haskind_check(w0, mesh=args.mesh)
         print(f"  Haskind relation ({args.mesh} mesh, F4 over 16 headings): B44 {haskind:.4f} against "
               f"{direct:.4f} solved directly ({100 * (haskind / direct - 1):+.1f} %)")
-        alt = float(bem_wave_damping([w0], hull=model_hull(args.mesh, table_radius=True)).radiation_damping[0])
-        print(f"  section forms: with the table's bilge radii in the loft B44 {alt:.4f} ({100 * (alt / direct - 1):+.1f} %)")
+        alt = float(bem_wave_damping([w0], hull=model_hull(args.mesh, table_radius=False)).radiation_damping[0])
+        print(f"  section forms: lofted from the areas alone (no bilge radii) B44 {alt:.4f} ({100 * (alt / direct - 1):+.1f} %)")
     if args.end_effects:
         print("  3D end effects: the same stations spread over 1, 2 and 4 times the length, strip theory on the "
               "hull's own sections:")

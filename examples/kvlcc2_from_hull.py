@@ -24,6 +24,7 @@ import numpy as np
 
 import shiproll as sr
 from shiproll.hull import Hull, froude_scale
+from shiproll.hull.sections import read_sections
 from shiproll.hull.rollmodel import roll_model
 from shiproll.io import read_record
 
@@ -36,10 +37,10 @@ KG, KXX, DEPTH, GM_README, VOLUME_README = 18.6, 23.2, 30.0, 5.73, 312653.0
 
 
 def model_hull(n_girth=12):
-    raw = np.genfromtxt(TABLE, delimiter=";", names=True)
-    table = {"x": raw["x"] / LAMBDA, "beam": raw["b"] / LAMBDA, "draught": raw["t"] / LAMBDA,
-             "area": raw["area"] / LAMBDA**2}
-    return Hull.from_sections(table, depth=DEPTH / LAMBDA, lpp=320.0 / LAMBDA, n_girth=n_girth, name="KVLCC2 model 1:68")
+    """The model hull (1:68) from the table's 21 stations, bilge radii included; Ikeda's damping is computed on
+    these stations whatever ``n_girth`` (the panels of the BEM)."""
+    table = read_sections(TABLE, length=320.0).scaled(1.0 / LAMBDA)
+    return Hull.from_sections(table, depth=DEPTH / LAMBDA, n_girth=n_girth, name="KVLCC2 model 1:68")
 
 
 def main(argv=None) -> int:
@@ -60,7 +61,8 @@ def main(argv=None) -> int:
     fit = sr.identify.roll_decay(ds.time.values, ds.roll_angle.values, parts=("linear", "quadratic"))
     measured = fit.params["omega_n"]
     h = r.hydrostatics
-    print(f"KVLCC2 model 1:68 from {TABLE.name}: {hull.n_panels} mesh panels, sections {', '.join(sorted(set(hull.sections.form)))}")
+    print(f"KVLCC2 model 1:68 from {TABLE.name}: {hull.n_bem_panels} BEM panels ({args.n_girth} a half-section), "
+          f"{hull.n_panels} triangles for hydrostatics, sections {', '.join(sorted(set(hull.sections.form)))}")
     print(f"  volume {froude_scale(float(h.displacement_volume), 'volume', LAMBDA):.0f} m^3 full scale "
           f"(README {VOLUME_README:.0f}), GM {froude_scale(r.gm, 'length', LAMBDA):.3f} m (README {GM_README})")
     print(f"  I_dry {r.dry_inertia:.4g} kg m^2, A44(omega_n) {r.added_inertia:.4g} kg m^2 "

@@ -31,6 +31,7 @@ import numpy as np
 
 import shiproll as sr
 from shiproll.hull import Hull
+from shiproll.hull.sections import read_sections
 from shiproll.hull.rollmodel import roll_model
 from shiproll.sgisc import (WaveCases, dead_ship_level1, dead_ship_level2, parametric_level1,
                             parametric_level2_check1, parametric_level2_check2)
@@ -47,9 +48,8 @@ WIND = 30.0  # assumed mean beam wind [m/s] in every sea state
 
 
 def ship():
-    raw = np.genfromtxt(TABLE, delimiter=";", names=True)
-    return Hull.from_sections({"x": raw["x"], "beam": raw["b"], "draught": raw["t"], "area": raw["area"]},
-                              depth=DEPTH, lpp=L, name="KVLCC2")
+    """KVLCC2 at full scale from the table's 21 stations, bilge radii included."""
+    return Hull.from_sections(read_sections(TABLE, length=L), depth=DEPTH, name="KVLCC2")
 
 
 def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):

@@ -128,7 +128,8 @@ class Hull:
             Deck height above the keel [m]; sides are vertical above the waterline. Default 1.5 times the
             draught (give the real depth for large-angle GZ).
         lpp : float, optional
-            Length between perpendiculars [m] (default: from the first to the last station).
+            Length between perpendiculars [m] (default: the table's ``length``, else from the first to the
+            last station).
         n_girth, n_freeboard : int
             BEM panels per half-section below and above the waterline.
         n_length : int, optional
@@ -181,6 +182,9 @@ class Hull:
         v, tri, _ = checked_surface(vh, th, source=name)  # keel at z = 0: the hydrostatic surface's lowest point
         vb, _, pan = checked_surface(vb, tb, source=name)
         vb = vb + [0.0, 0.0, zb - zh]  # the BEM panels in the same axes
+        lpp = st.get("length") if lpp is None else lpp  # the table's own Lpp where it has one
+        if lpp is not None:
+            sec = replace(sec, length=positive_float("lpp", lpp))
         return cls(v, tri, draught, name, pan, None if lpp is None else positive_float("lpp", lpp), sec,
                    bem_vertices=vb)
 

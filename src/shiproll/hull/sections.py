@@ -133,6 +133,22 @@ class Sections:
         """Integral over the stations (trapezoidal rule) of a per-unit-length quantity."""
         return float(np.trapezoid(np.asarray(per_length, dtype=float), self.x))
 
+    def scaled(self, factor: float) -> "Sections":
+        """The stations of a geometrically similar hull: lengths times ``factor``, areas times ``factor^2``
+        (``factor = 1 / lambda`` for a model at scale ``1:lambda``).
+
+        Examples
+        --------
+        >>> s = Sections(x=[0, 68], beam=[6.8, 6.8], draught=[3.4, 3.4], area=[20.0, 20.0]).scaled(1 / 68)
+        >>> s.length, round(float(s.area[0]), 12)
+        (1.0, 0.004325259516)
+        """
+        f = float(factor)
+        if not (math.isfinite(f) and f > 0):
+            raise ValueError(f"factor must be finite and > 0, got {factor!r}")
+        return Sections(x=self.x * f, beam=self.beam * f, draught=self.draught * f, area=self.area * f * f,
+                        bilge_radius=self.bilge_radius * f, length=self.length * f, form=self.form)
+
     def to_xarray(self):
         """The stations as an ``xarray.Dataset`` over ``station`` with units."""
         import xarray as xr
