@@ -1,4 +1,4 @@
-"""Benchmark of the hull capability (issue 8). Run: python benchmarks/bench_hull.py [--quick]
+"""Benchmark of the hull capability. Run: python benchmarks/bench_hull.py [--quick] [--girth]
 
 1. Large-angle GZ of a hull of about 10k triangles (the KVLCC2 lofted through its 21 stations, full scale) at 37
    angles 0..180 deg with free sinkage, after JIT: the time to compare with the 1 s target; side by side, the same
@@ -8,6 +8,9 @@
    no cache; then the same call again (read from the NetCDF cache).
 3. ``RollModel.from_hull`` end to end on the KVLCC2 model (1:68), no cache: hydrostatics, GZ table, BEM
    fixed point for A44(omega_n), damping (Ikeda when ``shiproll.hull.damping`` is present, else BEM).
+
+``--girth`` prints instead the KVLCC2 model's roll model against the BEM panels per half-section (12, 24, 48;
+volume, GM, omega_n and Ikeda's components at 5 deg, 0 and 15.5 kn), the table of the README.
 """
 
 from __future__ import annotations
@@ -26,10 +29,33 @@ TABLE = ROOT / "tests" / "data" / "kvlcc2-hull" / "sections.csv"
 
 def kvlcc2(scale=1.0, **kw):
     from shiproll.hull import Hull
+    from shiproll.hull.sections import read_sections
 
-    raw = np.genfromtxt(TABLE, delimiter=";", names=True)
-    table = {"x": raw["x"] / scale, "beam": raw["b"] / scale, "draught": raw["t"] / scale, "area": raw["area"] / scale**2}
-    return Hull.from_sections(table, depth=30.0 / scale, lpp=320.0 / scale, **kw)
+    return Hull.from_sections(read_sections(TABLE, length=320.0).scaled(1.0 / scale), depth=30.0 / scale, **kw)
+
+
+def girth_rows(girths=(12, 24, 48), scale=68.0, cache_dir=None):
+    """The KVLCC2 model's roll model against ``n_girth``: one dict a mesh (the README's table)."""
+    import warnings
+
+    from shiproll.hull import froude_scale
+    from shiproll.hull.rollmodel import roll_model
+
+    rows = []
+    for n in girths:
+        hull = kvlcc2(scale, n_girth=n)
+        row = dict(n_girth=n, panels=hull.n_bem_panels)
+        for knots in (0.0, 15.5):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # Capytaine's panel-size warning above 0.8 rad/s full scale
+                r = roll_model(hull, kg=18.6 / scale, kxx=23.2 / scale, rho=1000.0, cache_dir=cache_dir,
+                               speed=knots * 0.514444 / math.sqrt(scale), amplitude=np.radians([2.0, 5.0, 15.0]))
+            c = r.damping.sel(roll_amplitude=math.radians(5.0))
+            row[knots] = {k: float(c[k]) for k in ("friction", "eddy", "lift", "wave", "total")}
+        row.update(volume=froude_scale(float(r.hydrostatics.displacement_volume), "volume", scale),
+                   gm=froude_scale(r.gm, "length", scale), omega_n=r.omega_n)
+        rows.append(row)
+    return rows
 
 
 def capytaine_gz(hull, phi, kg):
@@ -81,10 +107,20 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="5 frequencies instead of 20 in part 2")
     parser.add_argument("--only-gz", action="store_true", help="part 1 only")
     parser.add_argument("--only-forms", action="store_true", help="part 4 only")
+    parser.add_argument("--girth", action="store_true", help="the KVLCC2 roll model against the panels per half-section")
     args = parser.parse_args(argv)
     import capytaine as cpt
 
     cpt.set_logging("ERROR")
+    if args.girth:
+        print("KVLCC2 1:68 against n_girth (volume, GM full scale; damping at 5 deg model scale [N m s])")
+        print("| n_girth | BEM panels | volume [m^3] | GM [m] | omega_n [rad/s] | friction | eddy | wave (BEM) | "
+              "total 0 kn | total 15.5 kn |")
+        for r in girth_rows():
+            z, f = r[0.0], r[15.5]
+            print(f"| {r['n_girth']} | {r['panels']} | {r['volume']:,.0f} | {r['gm']:.4f} | {r['omega_n']:.4f} | "
+                  f"{z['friction']:.4f} | {z['eddy']:.4f} | {z['wave']:.4f} | {z['total']:.4f} | {f['total']:.4f} |")
+        return 0
     import shiproll as sr
     from shiproll.hull import radiation
     from shiproll.hull.bem import default_threads

@@ -156,3 +156,45 @@ def test_a_mesh_cut_has_the_stations_it_was_lofted_through(tmp_path):
     cut = cut_sections(mesh.triangle_vertices, np.array([10.0, 30.0]), 4.0)
     np.testing.assert_allclose(cut.area, [38.0, 0.5 * (38.0 + 24.0)], rtol=1e-6)
     np.testing.assert_allclose(cut.beam, [10.0, 9.0], rtol=1e-9)
+
+
+def readme_girth_table():
+    text = (ROOT / "README.md").read_text()
+    rows = {}
+    for line in text.split("| n_girth | BEM panels |")[1].splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip().replace(",", "") for c in line.strip("|").split("|")]
+        rows[int(cells[0])] = [float(c) for c in cells[1:]]
+    return rows
+
+
+def test_readme_girth_table_hydrostatics():
+    """The README's volume and GM against n_girth, recomputed (no BEM needed)."""
+    rows = readme_girth_table()
+    assert sorted(rows) == [12, 24, 48]
+    from shiproll.hull import froude_scale
+
+    for n, row in rows.items():
+        hull = Hull.from_sections(model_sections(), depth=DEPTH / SCALE, n_girth=n)
+        h = hull.hydrostatics(kg=KG / SCALE, rho=1000.0)
+        assert hull.n_bem_panels == row[0]
+        assert froude_scale(float(h.displacement_volume), "volume", SCALE) == pytest.approx(row[1], abs=0.5)
+        assert froude_scale(float(h.gm), "length", SCALE) == pytest.approx(row[2], abs=5e-5)
+
+
+@pytest.mark.slow
+def test_readme_girth_table_roll_model(tmp_path):
+    """The README's roll model against n_girth (BEM at 748-2332 panels: minutes)."""
+    spec = importlib.util.spec_from_file_location("bench_hull", ROOT / "benchmarks" / "bench_hull.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    rows = readme_girth_table()
+    for got in bench.girth_rows(sorted(rows), cache_dir=tmp_path):
+        want = rows[got["n_girth"]]
+        z = got[0.0]
+        assert [got["omega_n"], z["friction"], z["eddy"], z["wave"], z["total"], got[15.5]["total"]] == pytest.approx(
+            want[3:], rel=2e-3)
+    # Ikeda's own components hardly move with the panels (only through omega_n); the BEM's wave part converges
+    assert abs(rows[12][5] / rows[48][5] - 1) < 0.01 and abs(rows[12][4] / rows[48][4] - 1) < 0.01
+    assert abs(rows[24][6] / rows[48][6] - 1) < 0.01

@@ -34,6 +34,13 @@ def ikeda_section() -> str:
     return README.read_text().split("## Viscous roll damping (Ikeda)")[1].split("\n## ")[0]
 
 
+def readme_number_text(pattern: str) -> str:
+    """The first word captured by ``pattern`` (spaces match any white space) in the README's Ikeda section."""
+    m = re.search(pattern.replace(" ", r"\s+"), ikeda_section(), flags=re.S)
+    assert m, f"README's Ikeda section does not match {pattern!r}"
+    return m.group(1)
+
+
 def readme_number(pattern: str) -> float:
     """The first number captured by ``pattern`` (spaces match any white space) in the README's Ikeda section."""
     m = re.search(pattern.replace(" ", r"\s+"), ikeda_section(), flags=re.S)  # a space matches a line break
@@ -297,21 +304,24 @@ def test_bem_mesh_convergence_and_haskind_as_in_the_readme(example, bem_cache):
                                int(readme_number(r"panels [\d]+, ([\d]+), [\d]+")),
                                int(readme_number(r"panels [\d]+, [\d]+, ([\d]+)"))]
     b = study["radiation_damping"]
-    assert b.kind == "monotonic"
-    assert b.s1 == pytest.approx(readme_number(r"B44 ([\d.]+), [\d.]+, [\d.]+ N m s"), rel=BEM_REL)
-    assert b.s3 == pytest.approx(readme_number(r"B44 [\d.]+, [\d.]+, ([\d.]+) N m s"), rel=BEM_REL)
-    assert b.R == pytest.approx(readme_number(r"R = ([\d.]+)"), abs=0.01)
-    assert b.p == pytest.approx(readme_number(r"p = ([\d.]+)"), abs=0.05)
-    assert b.U_percent == pytest.approx(readme_number(r"U = ([\d.]+) %"), abs=0.2)
-    assert b.corrected == pytest.approx(readme_number(r"Richardson estimate ([\d.]+)"), rel=BEM_REL)
+    assert b.kind == readme_number_text(r"B44 [\d.]+, [\d.]+, [\d.]+ N m s, (\w+) with R")
+    assert [b.s1, b.s2, b.s3] == pytest.approx([readme_number(r"B44 ([\d.]+), [\d.]+, [\d.]+ N m s"),
+                                                readme_number(r"B44 [\d.]+, ([\d.]+), [\d.]+ N m s"),
+                                                readme_number(r"B44 [\d.]+, [\d.]+, ([\d.]+) N m s")], rel=BEM_REL)
+    assert b.R == pytest.approx(readme_number(r"with R = (-?[\d.]+)"), abs=0.01)
+    assert b.U_percent == pytest.approx(readme_number(r"U = ([\d.]+) % of the finest"), abs=0.2)
+    a = study["added_inertia"]
+    assert a.kind == readme_number_text(r"A44 [\d.]+, [\d.]+, [\d.]+ kg m\^2, (\w+)")
+    assert [a.s1, a.s2, a.s3] == pytest.approx([readme_number(r"A44 ([\d.]+), [\d.]+, [\d.]+ kg"),
+                                                readme_number(r"A44 [\d.]+, ([\d.]+), [\d.]+ kg"),
+                                                readme_number(r"A44 [\d.]+, [\d.]+, ([\d.]+) kg")], rel=BEM_REL)
     direct, haskind = example.haskind_check(w, cache_dir=bem_cache)
     assert abs(haskind / direct - 1) < 0.035
     assert haskind == pytest.approx(readme_number(r"Haskind relation gives ([\d.]+)"), rel=BEM_REL)
-    hull = example.model_hull("medium", table_radius=True)
-    assert "rounded" in set(hull.sections.form)
+    hull = example.model_hull("medium", table_radius=False)
     alt = example.bem_wave_damping([w], hull=hull, cache_dir=bem_cache)
-    assert float(alt.radiation_damping[0]) == pytest.approx(readme_number(r"bilge radii instead of the forms chosen "
-                                                                          r"from the areas gives ([\d.]+)"), rel=BEM_REL)
+    assert float(alt.radiation_damping[0]) == pytest.approx(readme_number(r"from the areas alone \(no bilge radii\) "
+                                                                          r"gives ([\d.]+)"), rel=BEM_REL)
 
 
 @pytest.mark.slow
