@@ -26,7 +26,12 @@ def modulation(box):
     one = WaveCases([L], [H], [1.0], source="the box's own wave")
     ds = parametric_level2_check1(box, kg=KG, cases=one, service_speed=5.0, zeta=0.0, omega_n=W0, draught=T,
                                   n_crests=8, n_speeds=2).dataset
-    return float(ds.modulation[0]), float(ds.unstable_speed[0])
+    # the head-sea centre of the principal tongue: m omega_e = 2 omega_m with omega_e = omega + omega^2 U / g
+    omega = math.sqrt(2 * math.pi * 9.81 / L)
+    target = 2.0 * float(ds.natural_omega_wave[0]) / int(ds.modulation_harmonic[0])
+    centre = (target - omega) * 9.81 / omega**2
+    assert float(ds.unstable_band_lower[0, 1, 0]) < centre < float(ds.unstable_band_upper[0, 1, 0])
+    return float(ds.modulation[0]), centre
 
 
 def test_the_encounter_of_head_and_following_waves():
@@ -42,7 +47,7 @@ def test_check2_counts_where_the_roll_grows_past_the_limit(box, modulation):
     cases = WaveCases([L, L], [H, 0.0], [0.3, 0.7], source="two cases by hand")
     limit = math.radians(5.0)
     res = parametric_level2_check2(box, kg=KG, model=sr.RollModel(W0, zeta=h / 40), cases=cases, service_speed=5.0,
-                                   roll_limit=limit, r_pr0=0.06, **FAST)
+                                   roll_limit=limit, r_pr1=0.06, **FAST)
     ds = res.dataset
     # the speed check 1 finds at the head-sea tongue is run, and there the roll grows far past the 1 deg start
     assert np.any(np.isclose(ds.ship_speed.values, u_tongue, rtol=1e-9))
@@ -56,7 +61,8 @@ def test_check2_counts_where_the_roll_grows_past_the_limit(box, modulation):
     assert ds.roll_amplitude.attrs["units"] == "rad" and "long_name" in ds.c2.attrs
     report = res.report()
     assert "C2 = sum W_i C_i" in report and "not found: " + NOT_FOUND["check2_rule"] in report
-    assert "R_PR0:" in report and "0.06 (given)" in report
+    assert "R_PR1:" in report and "0.06 (given)" in report and "R_PR0" not in report  # check 2's own standard
+    assert "verdict: vulnerable - C2 = 0.3 > R_PR1 = 0.06" in report
 
 
 def test_damping_above_the_tongue_keeps_the_ship_upright_and_no_limit_leaves_c2_open(box, modulation):
@@ -67,7 +73,8 @@ def test_damping_above_the_tongue_keeps_the_ship_upright_and_no_limit_leaves_c2_
     ds = res.dataset
     assert float(ds.max_roll_amplitude[0]) < math.radians(1.0)   # every run decays from 1 deg
     assert math.isnan(float(ds.c2)) and res.outcome == "undetermined"
-    assert "not found: " + NOT_FOUND["check2_limit"] in res.report()
+    assert res.missing == ["check2_roll_limit"] and "missing (no standard file given): the check 2 roll limit" in \
+        res.report()
 
 
 @pytest.mark.parametrize("kwargs, match", [
@@ -89,7 +96,7 @@ def test_a_roll_still_growing_below_the_limit_leaves_the_verdict_open(box, modul
     h, _ = modulation
     one = WaveCases([L], [H], [1.0], source="the box's own wave")
     res = parametric_level2_check2(box, kg=KG, model=sr.RollModel(W0, zeta=h / 40), cases=one, service_speed=5.0,
-                                   roll_limit=math.radians(30.0), r_pr0=0.06, **{**FAST, "periods": 40})
+                                   roll_limit=math.radians(30.0), r_pr1=0.06, **{**FAST, "periods": 40})
     ds = res.dataset
     assert int(ds.still_growing.sum()) >= 1 and float(ds.max_roll_amplitude[0]) < math.radians(30.0)
     assert res.outcome == "undetermined" and "still grows: run longer" in res.verdict

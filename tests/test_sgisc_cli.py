@@ -19,9 +19,10 @@ def test_the_command_writes_the_report_and_the_datasets(tmp_path):
     assert res.exit_code == 0, res.output
     text = (out / "report.txt").read_text()
     assert "Delta GM1 / GM_C" in text and "C1 = sum W_i C_i" in text
-    assert "not found: the level 1 standard R_PR" in text and "give --r-pr\n" in text and "pass r_pr=" not in text
+    assert text.count("missing (no standard file given): R_PR, the check 2 roll limit;") == 1
+    assert "--standard FILE" in text and "pass r_pr=" not in text
     assert "verdict: not vulnerable - C1 = 0 <= R_PR0 = 0.06" in text
-    assert "level 2 check 2 left out: no roll limit was given" in text and "give --roll-limit-deg" in text
+    assert "level 2 check 2 left out: no roll limit" in text
     with xr.open_dataset(out / "parametric_level1.nc", engine="h5netcdf") as ds:
         assert ds.delta_gm_ratio.attrs["units"] == "1" and 0.015 < float(ds.delta_gm_ratio) < 0.03
     with xr.open_dataset(out / "parametric_level2_check1.nc", engine="h5netcdf") as ds:
@@ -78,7 +79,7 @@ def test_the_dead_ship_condition_writes_its_report_datasets_and_figure(tmp_path)
     assert "dead-ship condition, level 1" in text and "lw1 = P A Z / (1000 g Delta)" in text
     assert "theta2 = min(theta_f, 50 deg, theta_c):     2.000 deg" in text and "verdict: vulnerable - area b =" in text
     assert "dead-ship condition, level 2" in text and "C = sum W_i C_S,i" in text
-    assert "not found: " in text and "give --r-ds0" not in text  # given, so not asked for
+    assert "not found: " in text and "R_DS0;" not in text  # given, so not asked for
     assert "pass " not in text and "give --hours" in text  # the API's words said as options
     with xr.open_dataset(out / "dead_ship_level1.nc", engine="h5netcdf") as ds:
         assert ds.area_a.attrs["units"] == "m rad" and float(ds.steady_wind_heeling_lever) > 0

@@ -109,7 +109,7 @@ def test_each_step_of_the_weather_criterion_by_hand(box):
                 "theta2 = min(theta_f, 50 deg, theta_c)", f"{area_a:.6f} m rad", f"{area_b:.6f} m rad"):
         assert key in text, key
     assert "not found: " + NOT_FOUND["dead_ship_level1"] in text
-    assert "not found: " + NOT_FOUND["weather_tables"] in text
+    assert "X1:" in text and "(given)" in text  # the factors passed by hand are said to be given
     assert "46 CFR 28.575" in text  # where the roll-back formula and the missing tables were searched for
 
 
@@ -204,14 +204,13 @@ def test_level2_sums_c_by_hand(level2):
     assert float(ds.dead_ship_index_lower) == pytest.approx(float((w * lo).sum()), rel=1e-9)
     assert float(ds.dead_ship_index_upper) == pytest.approx(float((w * hi).sum()), rel=1e-9)
     np.testing.assert_allclose(ds.short_term_contribution.values, w * cs, rtol=1e-12)
-    assert level2.outcome == "undetermined" and "not found: " + NOT_FOUND["r_ds0"] in level2.report()
+    assert level2.outcome == "undetermined" and "missing (no standard file given): R_DS0" in level2.report()
     text = level2.report()
     top = int(np.argmax(w * cs))
     i, j = divmod(top, 2)
     first = next(line for line in text.splitlines() if "sea state Hs" in line)
     assert f"Hs {DIAGRAM.hs[i]:g} m, Tz {DIAGRAM.tz[j]:g} s" in first and f"W C_S {w[i, j] * cs[i, j]:.4g}" in first
-    for key in ("dead_ship_level2_scatter", "dead_ship_level2_exposure", "dead_ship_level2_index",
-                "dead_ship_level2_wind"):
+    for key in ("dead_ship_level2_exposure", "dead_ship_level2_index", "dead_ship_level2_wind"):
         assert NOT_FOUND[key] in text
     for name, var in ds.variables.items():
         assert var.attrs.get("units") is not None and var.attrs.get("long_name"), name

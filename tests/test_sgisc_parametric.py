@@ -60,10 +60,11 @@ def test_level1_reports_every_step_and_what_was_not_found(box):
     assert res.outcome == "undetermined" and res.passed is None
     for key in ("GM_C (calm water)", "Delta GM1 = (GM_max - GM_min) / 2", "Delta GM1 / GM_C", "R_PR"):
         assert key in text
-    assert "not found: " + NOT_FOUND["r_pr"] in text
+    assert res.missing == ["r_pr"] and "missing (no standard file given): R_PR;" in text
+    assert "not found: " + NOT_FOUND["level1_delta_gm"] in text  # the package's rule, said as such
     assert f"{float(res.dataset.delta_gm_ratio):.5f}" in text
     given = parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, r_pr=0.1)
-    assert NOT_FOUND["r_pr"] not in given.report() and NOT_FOUND["level1_wave"] in given.report()
+    assert given.missing == [] and "missing" not in given.report()
     for name, var in res.dataset.variables.items():
         assert var.attrs.get("units") is not None and var.attrs.get("long_name"), name
 
@@ -194,8 +195,11 @@ def test_assessment_runs_level2_only_where_level1_does_not_clear(box):
     text = not_clear.report()
     assert "dead-ship" not in text  # assessed by assess_dead_ship
     # check 1 without a standard does not clear the ship, so check 2 follows, and without a roll limit it is left out
-    assert not_clear.not_built == ["level 2 check 2 left out: no roll limit was given; " + "not found: "
-                                   + NOT_FOUND["check2_limit"]]
+    assert not_clear.not_built == ["level 2 check 2 left out: no roll limit"]
+    assert not_clear.missing() == ["r_pr0", "check2_roll_limit"]
+    line = [s for s in text.splitlines() if s.startswith("missing")]
+    assert line == ["missing (no standard file given): R_PR0, the check 2 roll limit; supply them once in a "
+                    "standard file (shiproll sgisc --standard-template)"] and text.count("missing") == 1
     with_limit = assess_parametric_roll(box, kg=KG, wave_height=H, service_speed=5.0, draught=T, r_pr=0.01,
                                         cases=cases, zeta=0.01, omega_n=0.6, n_crests=8, n_crests_level2=4, n_speeds=3,
                                         roll_limit=math.radians(25.0), periods=40, n_speeds_check2=2)

@@ -23,7 +23,7 @@ import typer
 
 from ._common import console
 from ._common import fail as _fail
-from .hull import DEPTH, KG, LPP, RHO, SOURCE, UNITS, load_hull
+from .hull import DEPTH, LPP, RHO, UNITS, load_hull
 
 FILES = {"parametric roll, level 1": "parametric_level1.nc",
          "parametric roll, level 2 check 1": "parametric_level2_check1.nc",
@@ -32,7 +32,10 @@ FILES = {"parametric roll, level 1": "parametric_level1.nc",
          "dead-ship condition, level 2": "dead_ship_level2.nc"}
 
 # the API's words for an argument, said as the option that gives it
-_CLI_WORDS = (("pass r_pr0=", "give --r-pr0"), ("pass r_pr=", "give --r-pr"),
+_CLI_WORDS = (("supply them once in a standard file (shiproll sgisc --standard-template)",
+               "supply them once with --standard FILE (the empty file: shiproll sgisc --standard-template), or as "
+               "options"),
+              ("pass r_pr0=", "give --r-pr0"), ("pass r_pr=", "give --r-pr"),
               ("pass cases=WaveCases(...)", "give --cases FILE.csv"),
               ("pass wave_length= and wave_height=", "give --wave-length and --wave-height"),
               ("pass lateral_area= in m^2", "give --wind-area [m^2]"),
@@ -54,8 +57,13 @@ def _words(message: str) -> str:
 
 
 def sgisc(
-    source: Path = SOURCE,
-    kg: float = KG,
+    source: Path = typer.Argument(None, help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations"),
+    kg: float = typer.Option(None, "--kg", help="height of G above the keel [m]"),
+    standard: Path = typer.Option(None, "--standard", help="TOML file of the criteria's constants and tables, each "
+                                  "with its source (copy the template of --standard-template and fill it)"),
+    standard_template: bool = typer.Option(False, "--standard-template", help="print the empty standard file (every "
+                                           "field, every field empty) and stop: shiproll sgisc --standard-template "
+                                           "> standard.toml"),
     speed: float = typer.Option(None, "--speed", help="service speed [m/s] (parametric roll)"),
     wave_height: float = typer.Option(None, "--wave-height", help="wave height of parametric-roll level 1 [m] (the "
                                       "guideline's was not found; the task named 0.0167 L)"),
@@ -63,6 +71,7 @@ def sgisc(
     r_pr: float = typer.Option(None, "--r-pr", help="standard R_PR of level 1 (not found in the sources: give it)"),
     cases: Path = typer.Option(None, "--cases", help="CSV of level 2 wave cases: wave_length,wave_height,weight"),
     r_pr0: float = typer.Option(None, "--r-pr0", help="standard R_PR0 of level 2 check 1"),
+    r_pr1: float = typer.Option(None, "--r-pr1", help="standard R_PR1 of level 2 check 2"),
     zeta: float = typer.Option(None, "--zeta", help="linear roll damping ratio (level 2)"),
     kxx: float = typer.Option(None, "--kxx", help="roll radius of gyration [m] for omega_n = sqrt(g GM) / kxx"),
     omega_n: float = typer.Option(None, "--omega-n", help="natural roll frequency [rad/s] (instead of --kxx)"),
@@ -109,15 +118,32 @@ def sgisc(
 ):
     """Parametric roll (level 1, level 2 checks 1 and 2) and the dead-ship condition (levels 1, 2) of the second-generation
     intact stability criteria."""
-    from ..sgisc import Assessment, WaveCases, assess_dead_ship, assess_parametric_roll
+    from ..sgisc import Assessment, Standard, WaveCases, assess_dead_ship, assess_parametric_roll, template_path
 
+    if standard_template:
+        typer.echo(template_path().read_text(), nl=False)
+        return
+    if source is None or kg is None:
+        _fail("give the hull (a mesh or a CSV table of stations) and --kg [m]; or --standard-template for the empty "
+              "standard file")
+    std = None
+    if standard is not None:
+        try:
+            std = Standard.from_toml(standard)
+        except (ValueError, FileNotFoundError) as exc:
+            from rich.markup import escape
+
+            _fail(escape(str(exc)))
+    std_wave = std is not None and std.has("level1_wave")
+    std_diagram = std is not None and std.has("scatter_diagram")
     parametric = speed is not None or wave_height is not None
     dead_ship = wind_area is not None or any(v is not None for v in (wind_lever, theta1_deg, x1, x2, k, s,
                                                                         downflooding_deg, scatter))
+    has_diagram = scatter is not None or std_diagram
     if not parametric and not dead_ship:
         _fail("nothing to check: give --speed and --wave-height (parametric roll) and/or --wind-area (dead ship)")
-    if parametric and (speed is None or wave_height is None):
-        _fail("parametric roll needs both --speed [m/s] and --wave-height [m]")
+    if parametric and (speed is None or (wave_height is None and not std_wave)):
+        _fail("parametric roll needs both --speed [m/s] and --wave-height [m] (or the level 1 wave in --standard)")
     if dead_ship and wind_lever is None:
         _fail("the dead-ship condition needs --wind-lever [m]: Z, from the centre of the lateral area to the centre "
               "of the underwater lateral area (about half the draught)")
@@ -127,9 +153,9 @@ def sgisc(
             _fail(f"{name} {value:g} must lie in (0, 90] degrees")
     level2_only = [name for name, v in (("--hours", hours), ("--wind-speed", wind_speed), ("--failure-deg", failure_deg),
                                         ("--r-ds0", r_ds0)) if v is not None]
-    if scatter is None and level2_only:
+    if not has_diagram and level2_only:
         _fail(f"{', '.join(level2_only)} belong to dead-ship level 2: give its sea states with --scatter FILE.csv")
-    if scatter is not None and hours is None:
+    if has_diagram and hours is None:
         _fail("dead-ship level 2 needs the exposure: give --hours (the guideline's exposure time was not found)")
     if hours is not None and hours <= 0:
         _fail(f"--hours {hours:g} is not positive; an event needs time to happen, pass the exposure in hours")
@@ -138,31 +164,34 @@ def sgisc(
         from .seaway import read_scatter
 
         diagram = read_scatter(scatter)
-    result = Assessment()
+    result = Assessment(standard=std)
     try:
         table = WaveCases.from_csv(cases) if cases is not None else None
         h = load_hull(source, units=units, depth=depth, draught=draught, lpp=lpp)
         if draught is None and h.draught is None:
             raise ValueError("a mesh has no design draught: give --draught [m]")
-        if parametric and table is not None and omega_n is None and kxx is None:
+        if parametric and (table is not None or (std is not None and std.has("level2_cases"))) and omega_n is None \
+                and kxx is None:
             raise ValueError("level 2 needs the natural roll frequency: give --omega-n [rad/s] or --kxx [m]")
         if parametric:
             with console.status("balancing the hull in the waves ..."):
                 part = assess_parametric_roll(h, kg=kg, wave_height=wave_height, wave_length=wave_length,
-                                              service_speed=speed, r_pr=r_pr, cases=table, r_pr0=r_pr0, zeta=zeta,
+                                              service_speed=speed, r_pr=r_pr, cases=table, r_pr0=r_pr0, r_pr1=r_pr1,
+                                              zeta=zeta, standard=std,
                                               omega_n=omega_n, kxx=kxx, draught=draught, n_crests=n_crests,
                                               rho=rho, always_level2=always_level2,
                                               roll_limit=None if roll_limit_deg is None else math.radians(roll_limit_deg),
                                               quadratic_damping=quadratic_damping, periods=periods)
             result.results += part.results
             result.not_built += part.not_built
+            result.lacking += part.lacking
         if dead_ship:
             level1 = dict(lateral_area=wind_area, wind_lever=wind_lever, wind_pressure=wind_pressure,
                           theta1=None if theta1_deg is None else math.radians(theta1_deg), x1=x1, x2=x2, k=k, s=s,
                           downflooding_angle=None if downflooding_deg is None else math.radians(downflooding_deg),
                           draught=draught, rho=rho)
             level2 = None
-            if diagram is not None:
+            if has_diagram:
                 if zeta is None or (omega_n is None and kxx is None):
                     raise ValueError("dead-ship level 2 simulates the hull's roll: give --zeta and --omega-n "
                                      "[rad/s] or --kxx [m]")
@@ -173,9 +202,10 @@ def sgisc(
                               n_components=components, rho=rho)
             with console.status("dead-ship condition ..."):
                 part = assess_dead_ship(h, kg=kg, level1=level1, diagram=diagram, level2=level2,
-                                        always_level2=always_level2)
+                                        always_level2=always_level2, standard=std)
             result.results += part.results
             result.not_built += part.not_built
+            result.lacking += part.lacking
     except (ValueError, TypeError, FileNotFoundError, OSError) as exc:
         from rich.markup import escape
 

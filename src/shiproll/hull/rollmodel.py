@@ -51,6 +51,32 @@ def check_bilge_keels(bilge_keels):
 
 
 @dataclass(frozen=True)
+class SpeedDamping:
+    """The roll damping of a hull at one forward speed (:meth:`HullRollModel.damping_at`).
+
+    Attributes
+    ----------
+    speed : float
+        [m/s].
+    linear_damping, quadratic_damping : float
+        B1 [N m s], B2 [N m s^2].
+    zeta : float
+        ``B1 / (2 I_total omega_n)`` [1].
+    a : float
+        ``B2 / I_total`` [1/rad], the quadratic damping per unit inertia.
+    components : xarray.Dataset or None
+        Ikeda's components over the roll amplitude at that speed.
+    """
+
+    speed: float
+    linear_damping: float
+    quadratic_damping: float
+    zeta: float
+    a: float
+    components: object = field(default=None, repr=False)
+
+
+@dataclass(frozen=True)
 class HullRollModel:
     """The roll model of a hull and every part it was built from.
 
@@ -95,6 +121,78 @@ class HullRollModel:
     gz: object
     iterations: list
     options: dict = field(default_factory=dict, repr=False)
+    _at_speed: dict = field(default_factory=dict, repr=False, compare=False)
+
+    # ------------------------------------------------------------------ speed
+    @property
+    def speed(self) -> float:
+        """Forward speed [m/s] the damping of :attr:`model` belongs to."""
+        return float(self.options.get("speed", 0.0))
+
+    def damping_at(self, speed) -> "SpeedDamping":
+        """The roll damping at a forward speed [m/s]: Ikeda's components at that speed (cached per speed).
+
+        Ikeda's speed terms (friction, eddy, lift and the wave part's speed correction,
+        :func:`shiproll.hull.damping.ikeda`) are evaluated at ``speed`` with the same zero-speed BEM wave
+        damping ``B44(omega_n)`` and roll amplitudes as the model; the inertia, ``omega_n`` and the restoring do
+        not change with speed. With ``damping="bem"`` the damping is the BEM wave damping at every speed (it has
+        no speed terms).
+
+        Parameters
+        ----------
+        speed : float
+            Forward speed [m/s], >= 0, Froude number at most 0.5.
+
+        Returns
+        -------
+        SpeedDamping
+            ``speed`` [m/s], ``linear_damping`` B1 [N m s], ``quadratic_damping`` B2 [N m s^2], ``zeta`` [1],
+            ``a`` [1/rad] (B2 / I_total) and ``components`` (Ikeda's Dataset, or None).
+
+        Examples
+        --------
+        >>> from shiproll.hull import Hull
+        >>> box = Hull.box(length=20.0, beam=4.0, depth=3.0, draught=1.5, n=(8, 4, 3))
+        >>> r = roll_model(box, kg=1.5, kxx=1.4, cache=False)
+        >>> r.damping_at(0.0).zeta == r.model.zeta, r.damping_at(2.0).zeta > r.model.zeta
+        (True, True)
+        """
+        u = round(check_speed(speed, self.hull.length, self.options.get("g", 9.81)), 12)
+        if u not in self._at_speed:
+            if u == round(self.speed, 12):
+                d = SpeedDamping(u, self.linear_damping, self.quadratic_damping, self.model.zeta,
+                                 self.model.quadratic_damping, self.damping)
+            elif self.options.get("damping", "ikeda") == "bem":
+                d = SpeedDamping(u, self.linear_damping, self.quadratic_damping, self.model.zeta,
+                                 self.model.quadratic_damping, None)
+            else:
+                comp, b1, b2 = ikeda_damping(self.hull, self.omega_n, self.amplitude, self.wave_damping, speed=u,
+                                             **self.options["viscous"])
+                d = SpeedDamping(u, b1, b2, b1 / (2.0 * self.total_inertia * self.omega_n), b2 / self.total_inertia,
+                                 comp)
+            self._at_speed[u] = d
+        return self._at_speed[u]
+
+    def at_speed(self, speed) -> "HullRollModel":
+        """The same hull roll model with the damping at ``speed`` [m/s] (:meth:`damping_at`); shares the caches.
+
+        Examples
+        --------
+        >>> from shiproll.hull import Hull
+        >>> box = Hull.box(length=20.0, beam=4.0, depth=3.0, draught=1.5, n=(8, 4, 3))
+        >>> r = roll_model(box, kg=1.5, kxx=1.4, cache=False)
+        >>> fast = r.at_speed(2.0)
+        >>> fast.speed, fast.model.zeta == r.damping_at(2.0).zeta, fast.total_inertia == r.total_inertia
+        (2.0, True, True)
+        """
+        d = self.damping_at(speed)
+        if d.speed == round(self.speed, 12):
+            return self
+        from dataclasses import replace
+
+        model = replace(self.model, zeta=d.zeta, quadratic_damping=d.a)
+        return replace(self, model=model, linear_damping=d.linear_damping, quadratic_damping=d.quadratic_damping,
+                       damping=d.components, options=dict(self.options, speed=d.speed), _at_speed=self._at_speed)
 
     # ------------------------------------------------------------------ waves
     def excitation_moment(self, omegas, heading=math.pi / 2):
@@ -211,14 +309,9 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
         raise RuntimeError(f"omega_n did not settle in {max_iter} BEM iterations: {history}")
     i_tot = i_dry + a44
     comp = None
+    viscous = dict(kg=kg, bilge_keels=bilge_keels, eddy_variant=eddy_variant, rho=rho, nu=nu, g=g)
     if damping == "ikeda":
-        from .damping import ikeda, split_damping
-
-        extra = {} if eddy_variant is None else {"eddy_variant": eddy_variant}
-        comp = ikeda(hull, w, amp, kg=kg, speed=speed, bilge_keels=bilge_keels, wave_damping=b44, rho=rho, nu=nu, g=g,
-                     **extra)
-        total = np.atleast_1d(np.asarray(comp["total"], float))
-        b1, b2 = (float(total[0]), 0.0) if total.size == 1 else split_damping(w, comp["roll_amplitude"].values, total)
+        comp, b1, b2 = ikeda_damping(hull, w, amp, b44, speed=speed, **viscous)
     else:
         b1, b2 = b44, 0.0
     gzt = hull.gz_table(gz_angles(), draught=T, kg=kg, rho=rho)
@@ -229,7 +322,25 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
     return HullRollModel(model=model, hull=hull, displacement=mass, draught=T, kg=kg, gm=gm, dry_inertia=i_dry,
                          added_inertia=a44, total_inertia=i_tot, omega_n=w, wave_damping=b44, linear_damping=b1,
                          quadratic_damping=b2, amplitude=amp, damping=comp, hydrostatics=hyd, gz=gzt,
-                         iterations=history, options=dict(opts, speed=speed))
+                         iterations=history, options=dict(opts, speed=speed, damping=damping, viscous=viscous))
+
+
+def ikeda_damping(hull, omega, amplitude, wave_damping, *, speed, kg, bilge_keels=None, eddy_variant=None, rho=1025.0,
+                  nu=1.14e-6, g=9.81):
+    """Ikeda's components at one speed with a given wave damping, and their split ``(dataset, B1, B2)``.
+
+    ``B1`` [N m s] and ``B2`` [N m s^2] fit ``B_e(phi_a) = B1 + (8 / (3 pi)) omega phi_a B2`` over the amplitudes
+    (:func:`shiproll.hull.damping.split_damping`); one amplitude gives ``B2 = 0``.
+    """
+    from .damping import ikeda, split_damping
+
+    extra = {} if eddy_variant is None else {"eddy_variant": eddy_variant}
+    comp = ikeda(hull, omega, amplitude, kg=kg, speed=speed, bilge_keels=bilge_keels, wave_damping=wave_damping,
+                 rho=rho, nu=nu, g=g, **extra)
+    total = np.atleast_1d(np.asarray(comp["total"], float))
+    b1, b2 = ((float(total[0]), 0.0) if total.size == 1 else
+              split_damping(omega, comp["roll_amplitude"].values, total))
+    return comp, float(b1), float(b2)
 
 
 def _eddy_variant(v):

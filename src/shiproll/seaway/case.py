@@ -79,8 +79,9 @@ class DeadShip:
 
     @property
     def model(self) -> RollModel:
-        """The roll model that is simulated."""
-        return getattr(self.ship, "model", self.ship)
+        """The roll model that is simulated; a hull roll model's with its damping at zero speed (no way)."""
+        ship = self.ship.at_speed(0.0) if hasattr(self.ship, "at_speed") else self.ship
+        return getattr(ship, "model", ship)
 
     @property
     def hull(self):

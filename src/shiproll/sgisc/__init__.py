@@ -2,8 +2,10 @@
 
 The interim guidelines (MSC.1/Circ.1627, explanatory notes MSC.1/Circ.1652) define the procedures; their
 formulas, constants and tables were not found in the sources available when this was written
-(:mod:`~shiproll.sgisc.guideline` lists what was and what was not), so every such number is an argument and
-every report says ``not found: ...`` for each one that is missing, instead of inventing it.
+(:mod:`~shiproll.sgisc.guideline` lists what was and what was not), so the package holds none of their values:
+the user supplies them once, each with its source, in a TOML file (:class:`Standard`, ``Standard.from_toml``;
+the empty template at :func:`template_path`) or as arguments, and a report names the values that were missing
+in one line. Where the guideline's rule itself was not found the report says which rule the package used.
 
 * :func:`parametric_level1` (:mod:`~shiproll.sgisc.parametric_level1`): ``Delta GM1 / GM_C`` from the GM of the
   hull balanced in a wave as long as the ship, against ``R_PR``;
@@ -11,7 +13,7 @@ every report says ``not found: ...`` for each one that is missing, instead of in
   :class:`WaveCases` table, ``C_i`` from the Floquet stability of each case over speed and heading
   (:mod:`~shiproll.sgisc.mathieu_case`), against ``R_PR0``;
 * :func:`parametric_level2_check2` (:mod:`~shiproll.sgisc.parametric_check2`): ``C2 = sum W_i C_i``, ``C_i``
-  from the steady roll of the nonlinear equation with the hull's GZ in the wave against a roll limit;
+  from the steady roll of the nonlinear equation with the hull's GZ in the wave against a roll limit, against ``R_PR1``;
 * :func:`assess_parametric_roll` (:mod:`~shiproll.sgisc.assess`): level 1, then level 2 check 1 where level 1
   does not clear the ship, as one :class:`Assessment` with ``report()``;
 * :func:`weather_criterion` (:mod:`~shiproll.sgisc.weather`): the IS Code severe wind and rolling criterion,
@@ -37,7 +39,8 @@ from .parametric_check2 import parametric_level2_check2
 from .weather import dead_ship_level1, weather_criterion
 from .dead_ship_level2 import dead_ship_level2, dead_ship_roll_model
 from .assess import assess_dead_ship, assess_parametric_roll
+from .standard import Standard, template_path
 
-__all__ = ["Assessment", "CriterionResult", "FOUND", "NOT_FOUND", "TASK_BRIEF", "WaveCases", "assess_dead_ship",
+__all__ = ["Assessment", "CriterionResult", "FOUND", "NOT_FOUND", "Standard", "TASK_BRIEF", "template_path", "WaveCases", "assess_dead_ship",
            "assess_parametric_roll", "dead_ship_level1", "dead_ship_level2", "dead_ship_roll_model",
            "parametric_level1", "parametric_level2_check1", "parametric_level2_check2", "weather_criterion"]

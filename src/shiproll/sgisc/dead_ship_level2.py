@@ -190,6 +190,13 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
             raise ValueError("a hull brings its own total inertia (from omega_n); leave inertia= out")
         ship, inertia, model_lines = dead_ship_roll_model(ship, kg=kg, zeta=zeta, omega_n=omega_n, kxx=kxx,
                                                           draught=draught, rho=rho)
+    elif hasattr(ship, "at_speed"):  # a hull roll model: the dead ship has no way, so its damping at zero speed
+        if any(v is not None for v in (kg, zeta, omega_n, kxx, draught)):
+            raise ValueError("kg=, zeta=, omega_n=, kxx= and draught= build the roll model of a hull; with a roll "
+                             "model given as ship, leave them out")
+        ship = ship.at_speed(0.0)
+        model_lines.append(("damping", f"the hull's at 0 kn (the ship has no way): zeta {ship.model.zeta:.5g}, "
+                                       f"quadratic {ship.model.quadratic_damping:.4g} 1/rad"))
     elif any(v is not None for v in (kg, zeta, omega_n, kxx, draught)):
         raise ValueError("kg=, zeta=, omega_n=, kxx= and draught= build the roll model of a hull; with a roll model "
                          "given as ship, leave them out")
@@ -230,15 +237,13 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
     C, C_lo, C_hi = (float(v) for v in long_term({"c": cs, "lo": lo, "hi": hi}, p).values())
 
     event = "capsize (the angle of vanishing stability)" if fa is None else f"|roll| >= {math.degrees(fa):.2f} deg"
-    nf = [not_found("dead_ship_level2_scatter"), not_found("dead_ship_level2_exposure"),
-          not_found("dead_ship_level2_index")]
+    nf = [not_found("dead_ship_level2_exposure"), not_found("dead_ship_level2_index")]
     if wind_speed is None or np.any(U[run] > 0):
         nf.append(not_found("dead_ship_level2_wind"))
     band = f"[{C_lo:.4g}, {C_hi:.4g}]"
     pct = f"{100 * level:g} %"
     outcome, verdict, missing = against_standard("C", C, r0, "R_DS0")
-    if missing:
-        nf.append(not_found("r_ds0"))
+    missing = ["r_ds0"] if missing else []
     unsettled = ((outcome == NOT_VULNERABLE and C_hi > r0) or (outcome == VULNERABLE and C_lo <= r0))
     verdict += f" ({pct} bounds {band}" + ("; the bounds straddle R_DS0: more realisations would settle it)"
                                             if unsettled else ")")
@@ -292,4 +297,5 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
     ds.attrs.update(criterion="dead-ship condition, level 2", outcome=outcome, realisations=int(realisations),
                     seed=int(seed), confidence_level=float(level), spectrum=diagram.spectrum, gamma=diagram.gamma,
                     n_components=int(n_components), event=event)
-    return CriterionResult("dead-ship condition, level 2", ds, steps, outcome, verdict, nf, searched=SEARCHED)
+    return CriterionResult("dead-ship condition, level 2", ds, steps, outcome, verdict, nf, searched=SEARCHED,
+                           missing=missing)

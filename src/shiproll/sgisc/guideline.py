@@ -60,6 +60,7 @@ NOT_FOUND: dict[str, str] = {
                   "equation of the case is unstable (Floquet) at some speed from 0 to the service speed in head or "
                   "following seas, or where the mean GM in the wave is not positive"),
     "r_pr0": "the level 2 check 1 standard R_PR0; pass r_pr0=",
+    "r_pr1": "the level 2 check 2 standard R_PR1; pass r_pr1=",
     "level2_check2": ("the guideline's level 2 check 2 (its sea states from the IACS Rec. 34 scatter diagram and "
                       "their weights, the regular waves equivalent to them, the standard R_PR1)"),
     "check2_rule": ("the guideline's rule for C_i of level 2 check 2 (its speeds, headings, initial heel and roll "

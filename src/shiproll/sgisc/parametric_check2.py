@@ -13,7 +13,10 @@ mean GM in the wave), in head and following seas;
 ``phi_max,i`` is the largest steady amplitude over them (a roll that leaves
 the table's heel range counts as ``max_heel``), and
 
-    C_i = 1 where phi_max,i > roll_limit, else 0;     C2 = sum_i W_i C_i,   not vulnerable where C2 <= R_PR0.
+    C_i = 1 where phi_max,i > roll_limit, else 0;     C2 = sum_i W_i C_i,   not vulnerable where C2 <= R_PR1,
+
+R_PR1 the standard of check 2 (check 1 has its own, R_PR0). A hull roll model brings its damping at each
+speed run (:meth:`~shiproll.hull.rollmodel.HullRollModel.damping_at`, Ikeda's speed terms).
 
 The guideline's check 2 (its sea states and weights, the regular waves equivalent to them, its speeds and
 headings, initial heel, roll limit and standard) was not found in the sources available (:mod:`.guideline`):
@@ -52,6 +55,17 @@ def encounter(omega, speed, heading, g=G):
     return abs(signed), bool(math.cos(heading) > 0.0 and signed > 0.0)
 
 
+def damping_words(model_at, by_speed, service_speed) -> str:
+    """The damping a report of check 2 prints: the model's, or the hull's at 0 kn and at the service speed."""
+    def one(m):
+        return (f"zeta {m.zeta:g}, quadratic {m.quadratic_damping:g} 1/rad, cubic {m.cubic_damping:g} s/rad^2")
+
+    if not by_speed:
+        return one(model_at(0.0))
+    return (f"the hull's, Ikeda's method at each speed run: {one(model_at(0.0))} at 0 kn; "
+            f"{one(model_at(service_speed))} at {service_speed / KNOT:.2f} kn")
+
+
 def still_growing(run, periods, window=20) -> bool:
     """The roll amplitude of a :func:`~shiproll.parametric.simulate_parametric` run grew by more than 1 % from the
     first to the second half of its last ``window`` encounter periods."""
@@ -63,7 +77,7 @@ def still_growing(run, periods, window=20) -> bool:
     return bool(x[second].max() > 1.01 * x[first].max())
 
 
-def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limit=None, r_pr0=None,
+def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limit=None, r_pr1=None,
                              draught=None, max_heel=math.radians(50.0), n_heels=11, n_crests=16, n_speeds=5,
                              initial_heel=math.radians(1.0), periods=1000, rho=1025.0):
     """Level 2 check 2 of parametric roll over a table of wave cases, with every step reported.
@@ -74,17 +88,18 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
         The hull.
     kg : float
         Height of G above the keel [m].
-    model : RollModel
+    model : RollModel or HullRollModel
         Gives the calm-water ``omega_n`` [rad/s] and the damping (``zeta``, ``quadratic_damping``,
-        ``cubic_damping``); its restoring is replaced by the hull's in the wave.
+        ``cubic_damping``); its restoring is replaced by the hull's in the wave. A hull roll model
+        (:func:`shiproll.hull.roll_model`) gives the damping at each speed run (Ikeda's method at that speed).
     cases : WaveCases
         Wave lengths, heights and weights (the guideline's were not found; pass them).
     service_speed : float
         Highest speed [m/s], >= 0; speeds from 0 to it are run.
     roll_limit : float, optional
         Roll amplitude [rad] above which a case counts (``C_i = 1``); without it ``C2`` is undetermined.
-    r_pr0 : float, optional
-        The standard ``R_PR0``; without it the verdict is undetermined.
+    r_pr1 : float, optional
+        The standard ``R_PR1`` of check 2; without it the verdict is undetermined.
     draught : float, optional
         Calm-water draught [m].
     max_heel : float
@@ -108,7 +123,8 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
         ``case_index``; over ``(wave_case, ship_speed, wave_heading)``: ``encounter_omega``, ``roll_amplitude``
         (NaN below the frequency ratio 0.25, not run), ``capsized``, ``stable`` (of the upright, Floquet) and
         ``still_growing``; scalars ``c2``, ``roll_limit``,
-        ``r_pr0``, ``gm``, ``natural_omega``, ``damping_ratio``, ``service_speed``.
+        ``r_pr1``, ``gm``, ``natural_omega``, ``damping_ratio`` (at the service speed), ``service_speed``; over
+        ``ship_speed``: ``damping_ratio_at_speed``, ``quadratic_damping_at_speed``.
 
     Examples
     --------
@@ -117,7 +133,7 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     >>> box = Hull.box(length=40.0, beam=4.0, depth=4.0, n=(4, 2, 2))
     >>> cases = WaveCases([40.0], [0.4], [1.0], source="one case")
     >>> res = parametric_level2_check2(box, kg=1.0, model=sr.RollModel(0.8, zeta=0.05), cases=cases,
-    ...                                service_speed=2.0, roll_limit=math.radians(25), r_pr0=0.06, draught=2.0,
+    ...                                service_speed=2.0, roll_limit=math.radians(25), r_pr1=0.025, draught=2.0,
     ...                                n_crests=4, n_heels=4, n_speeds=2, periods=40)
     >>> res.outcome
     'not vulnerable'
@@ -128,7 +144,7 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     kg = finite_float("kg", kg)
     Vs = nonnegative_float("service_speed", service_speed)
     limit = None if roll_limit is None else positive_float("roll_limit", roll_limit)
-    rpr0 = None if r_pr0 is None else positive_float("r_pr0", r_pr0)
+    rpr1 = None if r_pr1 is None else positive_float("r_pr1", r_pr1)
     top = positive_float("max_heel", max_heel)
     if top >= math.pi / 2:
         raise ValueError(f"max_heel = {math.degrees(top):.4g} deg must stay below 90 deg (the GZ table in the wave "
@@ -142,6 +158,11 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     ns = count("n_speeds", n_speeds, minimum=2)
     n_per = count("periods", periods, minimum=40)
     w0 = positive_float("model.omega_n", getattr(model, "omega_n", None))
+    by_speed = hasattr(model, "at_speed")
+
+    def model_at(u):
+        return model.at_speed(float(u)).model if by_speed else model
+
     k = len(cases)
     heels = np.linspace(0.0, top, nh)
     waves = []
@@ -185,19 +206,20 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
             gm_m, h, harmonic = swing
             w_m = w0 * math.sqrt(gm_m / gmc)
         for a, u in enumerate(U):
+            mdl = model_at(u)
             for b, m in enumerate(mu):
                 we, fwd = encounter(omega, float(u), float(m))
                 we_all[i, a, b] = we
                 if we * 1.0 / w0 < MIN_RATIO:  # the ship nearly rides with the wave
                     continue
-                run = simulate_parametric(model, wave, we, crests_forward=fwd, y0=(phi0, 0.0), periods=n_per,
+                run = simulate_parametric(mdl, wave, we, crests_forward=fwd, y0=(phi0, 0.0), periods=n_per,
                                           crest0=float(xc[0]))
                 cap[i, a, b] = int(run.capsized)
                 amp[i, a, b] = top if run.capsized else float(run.roll_amplitude)
                 if swing is None:  # does the upright grow at all at this point?
                     stable[i, a, b] = 0.0
                 else:
-                    stable[i, a, b] = float(mathieu_chart([harmonic * we / w_m], [h], model.zeta).stable[0, 0])
+                    stable[i, a, b] = float(mathieu_chart([harmonic * we / w_m], [h], mdl.zeta).stable[0, 0])
                 grow[i, a, b] = int(not run.capsized and stable[i, a, b] == 0.0 and still_growing(run, n_per))
         worst[i] = float(np.nanmax(amp[i])) if np.isfinite(amp[i]).any() else 0.0
         if limit is not None:
@@ -215,24 +237,23 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
         lines.append(("still growing", f"case(s) {', '.join(map(str, open_cases))}: the roll still grows over the last "
                                        f"10 of {n_per} encounter periods (case {j} at {U[at[0]] / KNOT:.2f} kn, "
                                        f"{'head' if mu[at[1]] > 1 else 'following'} seas); its C_i is open"))
-    nf = [not_found("level2_cases"), not_found("check2_rule")]
+    nf = [not_found("check2_rule")]
+    missing = []
     if limit is None:
         c2 = math.nan
-        nf.append(not_found("check2_limit"))
-        outcome, verdict = UNDETERMINED, "no roll limit was given and the guideline's was not found"
+        missing.append("check2_roll_limit")
+        outcome, verdict = UNDETERMINED, "no roll limit was supplied"
     else:
         c2 = float(np.sum(cases.weight * c))
-        outcome, verdict, missing = against_standard("C2", c2, rpr0, "R_PR0")
-        if missing:
-            nf.append(not_found("r_pr0"))
+        outcome, verdict, missing = against_standard("C2", c2, rpr1, "R_PR1")
+        missing = ["r_pr1"] if missing else []
         if open_cases and outcome != "vulnerable":
             outcome, verdict = UNDETERMINED, (f"C2 = {c2:.6g} counts only the settled cases; the roll of case(s) "
                                               f"{', '.join(map(str, open_cases))} still grows: run longer (periods=)")
     steps = [("wave cases", f"{k} ({cases.source})"), ("calm-water draught", f"{T:.3f} m"),
              ("KG", f"{kg:.3f} m"), ("GM_C (calm water)", f"{gmc:.4f} m"),
              ("omega_n (calm water)", f"{w0:.4f} rad/s"),
-             ("damping", f"zeta {model.zeta:g}, quadratic {model.quadratic_damping:g} 1/rad, cubic "
-                         f"{model.cubic_damping:g} s/rad^2"),
+             ("damping", damping_words(model_at, by_speed, Vs)),
              ("GZ in the wave", f"{nc} crest positions x {nh} heels from 0 to {math.degrees(top):.1f} deg, free heave "
                                 "and trim, fitted by odd powers of the heel to degree 9 and harmonics of the crest phase"),
              ("speeds", f"0 to {Vs:.3f} m/s ({Vs / KNOT:.2f} kn), {ns} evenly and where omega_e = omega_m or 2 omega_m (omega_m: with the mean GM in the wave); head and "
@@ -241,7 +262,7 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     steps += lines
     steps += [("roll limit", "not given" if limit is None else f"{math.degrees(limit):.2f} deg (given)"),
               ("C2 = sum W_i C_i", "undetermined" if limit is None else f"{c2:.6g}"),
-              ("R_PR0", "not given" if rpr0 is None else f"{rpr0:g} (given)")]
+              ("R_PR1", "not given" if rpr1 is None else f"{rpr1:g} (given)")]
     nan = math.nan
     wc = ("wave_case",)
     grid3 = wc + ("ship_speed", "wave_heading")
@@ -257,13 +278,17 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
             "stable": (grid3, stable, attrs("stable")),
             "c2": ((), c2, attrs("c2")),
             "roll_limit": ((), nan if limit is None else limit, attrs("roll_limit")),
-            "r_pr0": ((), nan if rpr0 is None else rpr0, attrs("r_pr0")),
+            "r_pr1": ((), nan if rpr1 is None else rpr1, attrs("r_pr1")),
             "gm": ((), gmc, attrs("gm")), "natural_omega": ((), w0, attrs("natural_omega")),
-            "damping_ratio": ((), float(model.zeta), attrs("damping_ratio")),
+            "damping_ratio": ((), float(model_at(Vs).zeta), attrs("damping_ratio")),
+            "damping_ratio_at_speed": (("ship_speed",), np.array([model_at(u).zeta for u in U]),
+                                       attrs("damping_ratio_at_speed")),
+            "quadratic_damping_at_speed": (("ship_speed",), np.array([model_at(u).quadratic_damping for u in U]),
+                                           attrs("quadratic_damping_at_speed")),
             "service_speed": ((), Vs, attrs("service_speed"))}
     ds = xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(k), attrs("wave_case")),
                                   "ship_speed": ("ship_speed", U, attrs("ship_speed")),
                                   "wave_heading": ("wave_heading", mu, attrs("wave_heading"))})
     ds.attrs.update(criterion="parametric roll, level 2 check 2", outcome=outcome, kg=kg, draught=T,
                     hull=str(hull.name), cases_source=cases.source)
-    return CriterionResult("parametric roll, level 2 check 2", ds, steps, outcome, verdict, nf)
+    return CriterionResult("parametric roll, level 2 check 2", ds, steps, outcome, verdict, nf, missing=missing)

@@ -109,12 +109,11 @@ def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_
     hi, lo, dgm = delta_gm(wave["gm_wave"].values)
     ratio = dgm / gmc
 
-    nf = [not_found("level1_wave"), not_found("level1_delta_gm"), not_found("level1_simplified"),
-          not_found("level1_speed")]
+    nf = [not_found("level1_delta_gm"), not_found("level1_simplified"), not_found("level1_speed")]
+    missing = []
     if rpr is None:
-        nf.append(not_found("r_pr"))
-        outcome, verdict = UNDETERMINED, (f"Delta GM1 / GM_C = {ratio:.4f}; no standard R_PR was given and the "
-                                          "guideline's was not found")
+        missing.append("r_pr")
+        outcome, verdict = UNDETERMINED, f"Delta GM1 / GM_C = {ratio:.4f}; no standard R_PR was supplied"
     elif ratio <= rpr:
         outcome, verdict = NOT_VULNERABLE, f"Delta GM1 / GM_C = {ratio:.4f} <= R_PR = {rpr:g}"
     else:
@@ -148,4 +147,4 @@ def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_
     )
     ds.attrs.update(criterion="parametric roll, level 1", outcome=outcome, kg=float(kg),
                     draught=float(wave.attrs["draught"]), hull=str(hull.name), free_trim=int(bool(free_trim)))
-    return CriterionResult("parametric roll, level 1", ds, steps, outcome, verdict, nf)
+    return CriterionResult("parametric roll, level 1", ds, steps, outcome, verdict, nf, missing=missing)

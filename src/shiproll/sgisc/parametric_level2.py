@@ -23,7 +23,7 @@ from .._metadata import attrs
 from .._validation import count, finite_float, nonnegative_float, positive_float
 from ..parametric import gm_modulation, gz_in_waves
 from .guideline import not_found
-from .mathieu_case import HEADINGS, MIN_RATIO, case_stability
+from .mathieu_case import HEADINGS, MIN_RATIO, band_arrays, case_stability, damping_law, damping_line, describe_bands
 from .parametric_level1 import KNOT, crest_positions
 from .result import VULNERABLE, CriterionResult, against_standard
 from .wave_cases import WaveCases
@@ -63,10 +63,13 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
         Wave lengths, heights and weights (the guideline's table was not found; pass one).
     service_speed : float
         Highest speed [m/s], >= 0; speeds from 0 to it are checked.
-    zeta : float
-        Linear roll damping ratio [1], >= 0.
+    zeta : float, callable or HullRollModel
+        Linear roll damping ratio [1], >= 0: one for every speed, a function of the speed [m/s], or a hull roll
+        model (:func:`shiproll.hull.roll_model`) whose damping is taken at each speed evaluated
+        (:meth:`~shiproll.hull.rollmodel.HullRollModel.damping_at`, Ikeda's method at that speed).
     omega_n, kxx : float
-        Natural roll frequency in calm water [rad/s], or the roll radius of gyration [m] (one of the two).
+        Natural roll frequency in calm water [rad/s], or the roll radius of gyration [m] (one of the two; with a
+        hull roll model as ``zeta`` and neither given, its ``omega_n``).
     r_pr0 : float, optional
         The standard ``R_PR0``; without it the verdict is undetermined.
     draught : float, optional
@@ -85,10 +88,13 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     CriterionResult
         ``dataset`` over ``wave_case``: ``wave_length``, ``wave_height``, ``case_weight``, ``gm_wave_mean``,
         ``gm_wave_min``, ``gm_wave_max``, ``modulation``, ``modulation_harmonic``, ``natural_omega_wave``,
-        ``largest_floquet_exponent``, ``unstable_speed`` (over all speeds checked, the tongue centres
-        included) and ``unstable_ratio`` (the frequency ratio there), ``case_index`` (``C_i``); ``frequency_ratio``, ``floquet_exponent`` and ``stable`` over
-        ``(wave_case, ship_speed, wave_heading)`` on the evenly spaced speeds only (NaN below the smallest
-        ratio evaluated); scalars ``c1``, ``r_pr0``, ``gm``, ``natural_omega``, ``damping_ratio``,
+        ``largest_floquet_exponent``, ``unstable_speed`` (the lower edge of the lowest unstable band) and
+        ``unstable_ratio`` (the frequency ratio there), ``case_index``
+        (``C_i``); ``unstable_band_lower`` and ``unstable_band_upper`` over ``(wave_case, wave_heading,
+        band)`` (the unstable speed intervals, edges by root finding, NaN-padded); ``frequency_ratio``,
+        ``floquet_exponent`` and ``stable`` over ``(wave_case, ship_speed, wave_heading)`` on the evenly spaced
+        speeds only (NaN below the smallest ratio evaluated), ``damping_ratio_at_speed`` over ``ship_speed``;
+        scalars ``c1``, ``r_pr0``, ``gm``, ``natural_omega``, ``damping_ratio`` (at the service speed),
         ``service_speed``.
 
     Examples
@@ -106,7 +112,9 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     WaveCases.check(cases)
     kg = finite_float("kg", kg)
     Vs = nonnegative_float("service_speed", service_speed)
-    zeta = nonnegative_float("zeta", zeta)
+    law, damping_how = damping_law(zeta)
+    if hasattr(zeta, "damping_at") and omega_n is None and kxx is None:
+        omega_n = zeta.omega_n
     rpr0 = None if r_pr0 is None else positive_float("r_pr0", r_pr0)
     nc = count("n_crests", n_crests, minimum=4)
     count("n_speeds", n_speeds, minimum=2)
@@ -120,6 +128,7 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     stable_grid = np.full((k, grid.size, 2), np.nan)
     harmonic = np.zeros(k, np.int64)
     c = np.zeros(k, np.int64)
+    bands = [[[], []] for _ in range(k)]
     gmc = w0 = how = T = None
     case_lines = []
     for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
@@ -145,35 +154,35 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
                                              f"{np.mean(gm):.4f} m <= 0, C_i = 1"))
             continue
         out = case_stability(gm_mean=mean, modulation=h, harmonic=m, gm_calm=gmc, omega_n=w0,
-                             wave_length=float(lam), service_speed=Vs, zeta=zeta, n_speeds=n_speeds)
+                             wave_length=float(lam), service_speed=Vs, zeta=law, n_speeds=n_speeds)
         cols["gm_wave_mean"][i], cols["modulation"][i], harmonic[i] = mean, h, m
         cols["natural_omega_wave"][i] = out["natural_omega_wave"]
         cols["largest_floquet_exponent"][i] = out["max_exponent"]
         cols["unstable_speed"][i] = out["unstable_speed"]
         cols["unstable_ratio"][i] = out["unstable_ratio"]
         c[i] = out["c_i"]
+        bands[i] = out["bands"]
         on_grid = np.searchsorted(out["speed"], grid)  # the even speeds are among the case's speeds
         ratio_grid[i] = out["frequency_ratio"][on_grid]
         expo_grid[i] = out["floquet_exponent"][on_grid]
         stable_grid[i] = np.where(np.isfinite(out["floquet_exponent"][on_grid]), ~out["unstable"][on_grid], np.nan)
-        where = (f"unstable from {out['unstable_speed']:.2f} m/s" if c[i] else "stable at every speed")
+        where = "; ".join(f"{name} seas {describe_bands(out['bands'][b], Vs)}"
+                          for b, name in ((1, "head"), (0, "following")))
         case_lines.append((f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: GM "
                                          f"{gm.min():.4f}..{gm.max():.4f} m, mean {mean:.4f} m, h {h:.4f} (x{m}), "
                                          f"{where}, C_i = {c[i]}"))
     c1 = float(np.sum(cases.weight * c))
 
-    nf = [not_found("level2_cases"), not_found("level2_ci")]
+    nf = [not_found("level2_ci")]
     outcome, verdict, missing = against_standard("C1", c1, rpr0, "R_PR0")
-    if missing:
-        nf.append(not_found("r_pr0"))
+    missing = ["r_pr0"] if missing else []
     if outcome == VULNERABLE:
         verdict += ": check 2 follows (parametric_level2_check2)"
-    nf.append(not_found("level2_check2"))
     steps = [("wave cases", f"{k} ({cases.source})"),
              ("calm-water draught", f"{T:.3f} m"), ("KG", f"{float(kg):.3f} m"),
              ("GM_C (calm water)", f"{gmc:.4f} m"),
              ("omega_n (calm water)", f"{w0:.4f} rad/s, {how}"),
-             ("damping ratio zeta", f"{zeta:g}"),
+             ("damping ratio zeta", damping_line(law, damping_how, Vs)),
              ("speeds", f"0 to {Vs:.3f} m/s ({Vs / KNOT:.2f} kn), {n_speeds} evenly and the tongue centres; "
                         f"head and following seas; ratios below {MIN_RATIO} not evaluated"),
              ("equation", "phi'' + 2 zeta omega_m phi' + omega_m^2 (1 + h cos(m omega_e t)) phi = 0, "
@@ -182,6 +191,7 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     steps += [("C1 = sum W_i C_i", f"{c1:.6g}"), ("R_PR0", "not given" if rpr0 is None else f"{rpr0:g} (given)")]
     nan = float("nan")
     wc = ("wave_case",)
+    band_lo, band_hi = band_arrays(bands)
     data = {"wave_length": (wc, cases.wave_length, attrs("wave_length")),
             "wave_height": (wc, cases.wave_height, attrs("wave_height")),
             "case_weight": (wc, cases.weight, attrs("case_weight")),
@@ -193,11 +203,15 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     data.update({name: (wc, v, attrs(name)) for name, v in cols.items()})
     data.update({"c1": ((), c1, attrs("c1")), "r_pr0": ((), nan if rpr0 is None else rpr0, attrs("r_pr0")),
                  "gm": ((), gmc, attrs("gm")), "natural_omega": ((), w0, attrs("natural_omega")),
-                 "damping_ratio": ((), zeta, attrs("damping_ratio")),
+                 "damping_ratio": ((), law(Vs), attrs("damping_ratio")),
+                 "damping_ratio_at_speed": (("ship_speed",), np.array([law(u) for u in grid]),
+                                            attrs("damping_ratio_at_speed")),
+                 "unstable_band_lower": (wc + ("wave_heading", "band"), band_lo, attrs("unstable_band_lower")),
+                 "unstable_band_upper": (wc + ("wave_heading", "band"), band_hi, attrs("unstable_band_upper")),
                  "service_speed": ((), Vs, attrs("service_speed"))})
     ds = xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(k), attrs("wave_case")),
                                   "ship_speed": ("ship_speed", grid, attrs("ship_speed")),
                                   "wave_heading": ("wave_heading", np.array(HEADINGS), attrs("wave_heading"))})
     ds.attrs.update(criterion="parametric roll, level 2 check 1", outcome=outcome, kg=float(kg), draught=T,
                     hull=str(hull.name), cases_source=cases.source, free_trim=int(bool(free_trim)))
-    return CriterionResult("parametric roll, level 2 check 1", ds, steps, outcome, verdict, nf)
+    return CriterionResult("parametric roll, level 2 check 1", ds, steps, outcome, verdict, nf, missing=missing)

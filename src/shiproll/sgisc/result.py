@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .guideline import CIRCULAR
+from .standard import missing_line
 
 NOT_VULNERABLE = "not vulnerable"
 VULNERABLE = "vulnerable"
@@ -22,8 +23,7 @@ def against_standard(name, value, standard, standard_name):
     'undetermined'
     """
     if standard is None:
-        return (UNDETERMINED, f"{name} = {value:.6g}; no standard {standard_name} was given and the guideline's "
-                              "was not found", True)
+        return UNDETERMINED, f"{name} = {value:.6g}; no standard {standard_name} was supplied", True
     if value <= standard:
         return NOT_VULNERABLE, f"{name} = {value:.6g} <= {standard_name} = {standard:g}", False
     return VULNERABLE, f"{name} = {value:.6g} > {standard_name} = {standard:g}", False
@@ -46,9 +46,11 @@ class CriterionResult:
     verdict : str
         One sentence: the outcome and what follows from it.
     not_found : list of str
-        The ``"not found: ..."`` lines of the guideline items the sources did not give.
+        The package's rules in place of the guideline's, which were not found (one line each).
     searched : str
         Where they were searched for (printed under them).
+    missing : list of str
+        The fields of the standard (:data:`shiproll.sgisc.standard.FIELDS`) the verdict lacked, said in one line.
     """
 
     criterion: str
@@ -58,23 +60,28 @@ class CriterionResult:
     verdict: str = ""
     not_found: list = field(default_factory=list)
     searched: str = CIRCULAR
+    missing: list = field(default_factory=list)
+    standard: object = field(default=None, repr=False)
 
     @property
     def passed(self):
         """``True`` (not vulnerable), ``False`` (vulnerable) or ``None`` (undetermined)."""
         return {NOT_VULNERABLE: True, VULNERABLE: False}.get(self.outcome)
 
-    def report(self) -> str:
-        """Plain-text report: the steps, the items not found, the verdict.
+    def report(self, missing=True) -> str:
+        """Plain-text report: the steps, the package's rules where the guideline's were not found, the values
+        missing (one line; left out with ``missing=False``, as :class:`Assessment` says them once), the verdict.
 
         Examples
         --------
-        >>> r = CriterionResult("demo", None, [("a", "1 m")], "undetermined", "no standard.", ["not found: x"])
+        >>> r = CriterionResult("demo", None, [("a", "1 m")], "undetermined", "no standard.", ["rule: x"],
+        ...                     missing=["r_pr0"])
         >>> print(r.report())
         demo
           a: 1 m
-          not found: x
+          rule: x
             (searched for in MSC.1/Circ.1627 (interim guidelines, 2020), explanatory notes MSC.1/Circ.1652 (2023))
+          missing (no standard file given): R_PR0; supply them once in a standard file (shiproll sgisc --standard-template)
           verdict: undetermined - no standard.
         """
         width = max((len(k) for k, _ in self.steps), default=0)
@@ -83,6 +90,8 @@ class CriterionResult:
         lines += [f"  {line}" for line in self.not_found]
         if self.not_found:
             lines.append(f"    (searched for in {self.searched})")
+        if missing and self.missing:
+            lines.append("  " + missing_line(self.missing, self.standard))
         lines.append(f"  verdict: {self.outcome} - {self.verdict}")
         return "\n".join(lines)
 
@@ -93,12 +102,28 @@ class Assessment:
 
     results: list = field(default_factory=list)
     not_built: list = field(default_factory=list)
+    standard: object = None
+    lacking: list = field(default_factory=list)
+
+    def missing(self) -> list:
+        """The standard's fields any criterion lacked (or a level left out for), in order, each once."""
+        return list(dict.fromkeys([n for r in self.results for n in r.missing] + list(self.lacking)))
 
     def report(self) -> str:
-        parts = [r.report() for r in self.results]
+        """Every criterion's report, the values taken from the standard with their sources, and one line naming
+        the values that were missing."""
+        parts = [r.report(missing=False) for r in self.results]
+        std = self.standard
+        if std is not None and std.values:
+            from .standard import LABELS
+
+            parts.append(f"values from the standard file {std.path}:\n" + "\n".join(
+                f"  {LABELS[n]}: {std.sources[n]}" for n in std.values))
         if self.not_built:
-            parts.append("not built or not found, left out of this assessment:\n" +
-                         "\n".join(f"  {line}" for line in self.not_built) + f"\n    (searched for in {CIRCULAR})")
+            parts.append("left out of this assessment:\n" + "\n".join(f"  {line}" for line in self.not_built))
+        gone = self.missing()
+        if gone:
+            parts.append(missing_line(gone, std))
         return "\n\n".join(parts)
 
     def to_datasets(self) -> dict:

@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_float, positive_float
+from .._validation import finite_float, nonnegative_float, positive_float
 from .guideline import not_found
 from .result import NOT_VULNERABLE, VULNERABLE, CriterionResult
 
@@ -39,6 +39,7 @@ GRID_STEP = math.radians(1.0)
 SEARCHED = ("MSC.1/Circ.1627 and MSC.1/Circ.1652 (the guideline), IS Code A.749(18) 3.2 and 2008 IS Code part A "
             "2.3, 46 CFR 28.575")
 N_GAUSS = 6
+TABLE = object()  # a factor to be read from the standard's table
 
 
 def roll_back_angle(*, k, x1, x2, r, s) -> float:
@@ -123,7 +124,7 @@ def _checked_angle(name, value, hint="math.radians(...)"):
     return a
 
 
-def _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s):
+def _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, tables=()):
     """Refuse incomplete or mixed input before any hydrostatics is computed."""
     if lateral_area is None:
         what = "the wind lever Z" if wind_lever is not None else "the steady wind lever lw1 = P A Z / (g Delta)"
@@ -135,27 +136,48 @@ def _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s):
                          "Z = that + d / 2], not both or neither")
     factors = {"x1": x1, "x2": x2, "k": k, "s": s}
     given = [n for n, v in factors.items() if v is not None]
+    if theta1 is None:  # what the standard's tables give is filled in once B / d, C_B and T are known
+        factors.update({n: TABLE for n in tables if factors[n] is None})
     if theta1 is not None and given:
         raise ValueError(f"give the roll-back angle one way: theta1= [rad] or the factors x1, x2, k, s, not both "
                          f"(got theta1 and {', '.join(given)})")
-    if theta1 is None and len(given) < 4:
+    if theta1 is None and any(v is None for v in factors.values()):
         missing = [n for n in factors if factors[n] is None]
         raise ValueError(f"theta1 = 109 k X1 X2 sqrt(r s) needs {', '.join(missing)} (the code's tables of "
-                         "X1, X2, k and s were not found: read them there and pass them), or pass theta1= [rad]")
+                         "X1, X2, k and s were not found: give the tables in a standard file, or read them there "
+                         "and pass them), or pass theta1= [rad]")
     if theta1 is not None:
         t1 = finite_float("theta1", theta1)
         if t1 < 0 or t1 > math.pi / 2:
             hint = " and looks like degrees; pass math.radians(...)" if t1 > math.pi / 2 else ""
             raise ValueError(f"theta1={t1:g} rad must lie in [0, pi/2]{hint}")
         return A, None, t1
-    return A, {n: positive_float(n, v) for n, v in factors.items()}, None
+    return A, {n: v if v is TABLE else positive_float(n, v) for n, v in factors.items()}, None
+
+
+def _tables(standard, bilge_keel_area, s_fields):
+    """``{factor: standard field}`` of the factors the standard's tables give."""
+    if standard is None:
+        return {}
+    out = {n: f for n, f in (("x1", "weather_x1"), ("x2", "weather_x2")) if standard.has(f)}
+    if standard.has("weather_k") and bilge_keel_area is not None:
+        out["k"] = "weather_k"
+    for f in s_fields:
+        if standard.has(f):
+            out["s"] = f
+            break
+    return out
 
 
 def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, downflooding_angle,
-             draught, waterline_length, wind_pressure, rho, criterion, extra_not_found):
+             draught, waterline_length, wind_pressure, rho, criterion, extra_not_found, standard=None,
+             bilge_keel_area=None, s_fields=("weather_s",)):
     import xarray as xr
 
-    A, factors, t1_given = _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s)
+    if bilge_keel_area is not None:
+        bilge_keel_area = nonnegative_float("bilge_keel_area", bilge_keel_area)
+    tables = _tables(standard, bilge_keel_area, s_fields)
+    A, factors, t1_given = _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, tables)
     kg = finite_float("kg", kg)
     P = positive_float("wind_pressure", wind_pressure)
     tf = None if downflooding_angle is None else _checked_angle("downflooding_angle", downflooding_angle)
@@ -181,6 +203,14 @@ def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, 
                          "area lies too far below the waterline")
     lw1 = P * A * Z / (G * mass)
     lw2 = GUST_FACTOR * lw1
+    read = {}
+    if factors is not None:
+        at = {"x1": B / d, "x2": cb, "s": T,
+              "k": None if bilge_keel_area is None else float(bilge_keel_area) / (L * B)}
+        for n, v in factors.items():
+            if v is TABLE:
+                factors[n] = positive_float(n, standard.lookup(tables[n], at[n]))
+                read[n] = (tables[n], at[n])
     th1 = t1_given if t1_given is not None else roll_back_angle(r=r, **factors)
 
     gz = _GZ(hull, d, kg, rho)
@@ -221,8 +251,11 @@ def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, 
         factor_lines = []
     else:
         t1_line = ("theta1 = 109 k X1 X2 sqrt(r s)", deg(th1))
-        factor_lines = [("X1, X2, k, s (given)", f"{factors['x1']:g}, {factors['x2']:g}, {factors['k']:g}, "
-                                                 f"{factors['s']:g}")]
+        names = {"x1": "X1", "x2": "X2", "k": "k", "s": "s"}
+        over = {"x1": "B / d", "x2": "C_B", "k": "A_k / (L B)", "s": "T"}
+        factor_lines = [(names[n], f"{factors[n]:.4g} " + (
+            f"(the standard's {read[n][0]} at {over[n]} = {read[n][1]:.4g}: {standard.sources[read[n][0]]})"
+            if n in read else "(given)")) for n in ("x1", "x2", "k", "s")]
     lim = {"theta_f (downflooding)": tf, "50 deg": THETA2_CAP, "theta_c": thc}
     which = min((v, n) for n, v in lim.items() if v is not None)[1] if (th0 is not None and thr is not None) else ""
     steps = [("displacement Delta", f"{mass / 1000.0:.2f} t ({vol:.2f} m^3 at rho {rho:g} kg/m^3)"),
@@ -246,8 +279,6 @@ def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, 
              ("theta2 = min(theta_f, 50 deg, theta_c)", f"{deg(th2)}{f' ({which})' if which else ''}"),
              ("area a", f"{area_a:.6f} m rad"), ("area b", f"{area_b:.6f} m rad"), ("b / a", f"{ratio:.4f}")]
     nf = list(extra_not_found)
-    if factors is not None:
-        nf.append(not_found("weather_tables"))
     nf.append(not_found("weather_theta0"))
     val = {"displacement": mass, "displacement_volume": vol, "draught": d, "waterline_beam": B,
            "waterline_length": L, "block_coefficient": cb, "kg": kg, "gm": gm, "og": og,
@@ -289,6 +320,12 @@ _PARAMS = """
         them there; the report gives ``B/d``, ``C_B`` and ``T`` to read them with).
     downflooding_angle : float, optional
         ``theta_f`` [rad]; without it ``theta2`` is the lesser of 50 deg and ``theta_c``.
+    standard : shiproll.sgisc.Standard, optional
+        Its tables give the factors not passed: X1 at ``B/d``, X2 at ``C_B``, s at ``T`` (dead-ship level 1 takes
+        the standard's ``dead_ship_level1_s`` before ``weather_s``) and k at ``A_k / (L B)`` where
+        ``bilge_keel_area`` is given.
+    bilge_keel_area : float, optional
+        Total bilge-keel area ``A_k`` [m^2] (0 without bilge keels) to read k from the standard's table.
     draught : float, optional
         Upright draught [m]; default the hull's.
     waterline_length : float, optional
@@ -302,7 +339,7 @@ _PARAMS = """
 
 def weather_criterion(hull, *, kg, lateral_area=None, wind_lever=None, area_centre_height=None, theta1=None,
                       x1=None, x2=None, k=None, s=None, downflooding_angle=None, draught=None, waterline_length=None,
-                      wind_pressure=WIND_PRESSURE, rho=1025.0):
+                      wind_pressure=WIND_PRESSURE, rho=1025.0, standard=None, bilge_keel_area=None):
     """The IS Code severe wind and rolling criterion: area ``b`` against area ``a``, every step reported.
     {params}
     Returns
@@ -326,12 +363,13 @@ def weather_criterion(hull, *, kg, lateral_area=None, wind_lever=None, area_cent
     return _weather(hull, kg=kg, lateral_area=lateral_area, wind_lever=wind_lever,
                     area_centre_height=area_centre_height, theta1=theta1, x1=x1, x2=x2, k=k, s=s,
                     downflooding_angle=downflooding_angle, draught=draught, waterline_length=waterline_length,
-                    wind_pressure=wind_pressure, rho=rho, criterion="IS Code weather criterion", extra_not_found=[])
+                    wind_pressure=wind_pressure, rho=rho, criterion="IS Code weather criterion", extra_not_found=[],
+                    standard=standard, bilge_keel_area=bilge_keel_area)
 
 
 def dead_ship_level1(hull, *, kg, lateral_area=None, wind_lever=None, area_centre_height=None, theta1=None,
                      x1=None, x2=None, k=None, s=None, downflooding_angle=None, draught=None, waterline_length=None,
-                     wind_pressure=WIND_PRESSURE, rho=1025.0):
+                     wind_pressure=WIND_PRESSURE, rho=1025.0, standard=None, bilge_keel_area=None):
     """Dead-ship condition, level 1: the guideline's criterion was not found; the IS Code weather criterion is
     computed in its place (with the steepness factor ``s`` and the other factors as arguments).
     {params}
@@ -355,7 +393,8 @@ def dead_ship_level1(hull, *, kg, lateral_area=None, wind_lever=None, area_centr
                     area_centre_height=area_centre_height, theta1=theta1, x1=x1, x2=x2, k=k, s=s,
                     downflooding_angle=downflooding_angle, draught=draught, waterline_length=waterline_length,
                     wind_pressure=wind_pressure, rho=rho, criterion="dead-ship condition, level 1",
-                    extra_not_found=[not_found("dead_ship_level1")])
+                    extra_not_found=[not_found("dead_ship_level1")], standard=standard,
+                    bilge_keel_area=bilge_keel_area, s_fields=("dead_ship_level1_s", "weather_s"))
 
 
 weather_criterion.__doc__ = weather_criterion.__doc__.replace("{params}", _PARAMS)
