@@ -105,3 +105,28 @@ def test_gust_components_sample_the_davenport_spectrum():
     # the speed variance of the Davenport spectrum is about 6 kappa U^2 (Davenport 1961)
     w = np.geomspace(1e-5, 1e4, 40001)
     assert np.trapezoid(sr.seaway.davenport(w, 15.0, kappa=0.003), w) == pytest.approx(6 * 0.003 * 15.0**2, rel=0.01)
+
+
+def test_upcrossing_rate_is_per_time_at_risk_where_realisations_capsize():
+    """A linear ship stopped ("capsized") where it first passes 3 sigma: the up-crossings of 0.5 sigma before
+    that, divided by each realisation's time until it stopped, are at Rice's rate of the linear roll; the whole
+    exposure as divisor would count the time after a capsize, when nothing can cross."""
+    case = sr.seaway.DeadShip(MODEL, SEA)
+    lin = sr.seaway.linear_response(case)
+    sigma = math.sqrt(lin["m0"])
+    level = 0.5 * sigma
+    ds = sr.seaway.run(case, exposure=1800.0, realisations=48, seed=5, n_components=64, angles=[level],
+                       capsize_angle=3.0 * sigma)
+    keep = ds.warmup_capsized.values == 0  # those stopped in the warm-up are left out of the statistics
+    n = int(keep.sum())
+    cap = np.isfinite(ds.capsize_time.values[keep])
+    assert n >= 30 and cap.mean() > 0.5  # most realisations stop well inside the exposure
+    st = sr.seaway.exceedance(ds)
+    at_risk = float(np.where(cap, ds.capsize_time.values[keep], 1800.0).sum())
+    assert float(st.upcrossing_time_at_risk) == pytest.approx(at_risk, rel=1e-12) and at_risk < 0.8 * n * 1800.0
+    rice = float(sr.seaway.rice_rate(np.array([level]), lin["m0"], lin["m2"])[0])
+    counts = float(ds.upcrossing_count.values[keep].sum())
+    # Poisson-like counts: within 3 standard errors plus 5 % of Rice's rate
+    assert abs(float(st.upcrossing_rate[0]) - rice) < 3.0 * math.sqrt(counts) / at_risk + 0.05 * rice
+    assert float(st.upcrossing_rate[0]) == pytest.approx(counts / at_risk, rel=1e-12)
+    assert counts / (n * 1800.0) < 0.8 * rice  # the divisor of the whole exposure misses it

@@ -127,7 +127,9 @@ def exceedance(ds: xr.Dataset, *, exposure=None, level=0.95) -> xr.Dataset:
     -------
     xarray.Dataset
         Over ``angle``: the variables of :func:`event_statistics`; the same with the prefix
-        ``capsize_`` for capsize (scalars); ``upcrossing_rate`` of ``+angle``.
+        ``capsize_`` for capsize (scalars); ``upcrossing_rate`` of ``+angle`` per time at risk (each
+        realisation's time until it capsizes, or the whole exposure), with that time as
+        ``upcrossing_time_at_risk``.
 
     Examples
     --------
@@ -152,10 +154,12 @@ def exceedance(ds: xr.Dataset, *, exposure=None, level=0.95) -> xr.Dataset:
     for name, value in cap.items():
         a = attrs(name)
         data[f"capsize_{name}"] = ((), value, {**a, "long_name": "capsize: " + a["long_name"]})
-    if T == T_sim:
-        n_used = max(int(keep.sum()), 1)
-        data["upcrossing_rate"] = ("angle", ds.upcrossing_count.values[keep].sum(axis=0) / (n_used * T_sim),
+    if T == T_sim:  # per time at risk: a realisation counts until it capsizes, or to the end of the exposure
+        ct = ds.capsize_time.values[keep]
+        at_risk = float(np.where(np.isfinite(ct) & (ct <= T_sim), ct, T_sim).sum())
+        data["upcrossing_rate"] = ("angle", ds.upcrossing_count.values[keep].sum(axis=0) / max(at_risk, 1e-300),
                                    attrs("upcrossing_rate"))
+        data["upcrossing_time_at_risk"] = ((), at_risk, attrs("upcrossing_time_at_risk"))
     data["exposure"] = ((), T, attrs("exposure_time"))
     return xr.Dataset(data, coords={"angle": ds.angle}, attrs={**ds.attrs, "confidence_level": level,
                       "exposure": T, "statistics": "Clopper-Pearson for counts; exact Poisson for rates"})
