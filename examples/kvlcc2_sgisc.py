@@ -3,14 +3,16 @@
 The hull is lofted through the 21 stations of ``tests/data/kvlcc2-hull/sections.csv`` (MIT, see its README),
 loaded as in the model tests (KG 18.6 m, KXX 23.2 m, depth 30 m); its roll model is the hull's own
 (:func:`shiproll.hull.rollmodel.roll_model`: ``I_dry + A44(omega_n)`` from Capytaine, Ikeda's damping,
-``F4`` for the beam seas). The guideline's own waves, tables and standards were not found
-(:mod:`shiproll.sgisc.guideline`), so every one of them used here is marked as assumed, and the reports say
-``not found`` for each:
+``F4`` for the beam seas), its damping taken at each speed evaluated (Ikeda's speed terms; dead ship at
+0 kn). The guideline's own waves, tables and standards were not found (:mod:`shiproll.sgisc.guideline`), so
+every one of them used here is marked as assumed, and the printout names the standard's values that were
+missing once, at its end:
 
 * parametric roll, level 1: a wave as long as the ship and ``H = 0.0167 L`` (as the task named it), service
   speed 15.5 kn; no ``R_PR``;
 * level 2 checks 1 and 2: the ship's own wave (``lambda = L``, ``H = L / 60``, weight 1, illustrative), a service
-  speed of 17 kn, ``R_PR0 = 0.06`` and a 25 deg roll limit (as the task named them);
+  speed of 17 kn, ``R_PR0 = 0.06`` for check 1 and a 25 deg roll limit for check 2 (as the task named them); no
+  ``R_PR1`` (check 2's standard);
 * dead ship, level 1 (the IS Code weather criterion in the guideline's place): a windage of the freeboard
   (30 - 20.8 m) x 320 m and a 40 m x 20 m superstructure, ``theta1 = 20 deg`` (all assumed);
 * dead ship, level 2: two by two sea states (Hs 8 and 14 m, Tz 10 and 13 s) with assumed weights, a 30 m/s beam
@@ -32,7 +34,7 @@ import numpy as np
 import shiproll as sr
 from shiproll.hull import Hull
 from shiproll.hull.rollmodel import roll_model
-from shiproll.sgisc import (WaveCases, dead_ship_level1, dead_ship_level2, parametric_level1,
+from shiproll.sgisc import (Assessment, WaveCases, dead_ship_level1, dead_ship_level2, parametric_level1,
                             parametric_level2_check1, parametric_level2_check2)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -61,10 +63,10 @@ def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):
     own = WaveCases([L], [L / 60.0], [1.0], source="the ship's own wave (illustrative, not the guideline's)")
     out = {}
     out["level1"] = parametric_level1(hull, kg=KG, wave_height=0.0167 * L, speed=15.5 * KNOT)
-    out["check1"] = parametric_level2_check1(hull, kg=KG, cases=own, service_speed=17.0 * KNOT, zeta=model.zeta,
-                                             omega_n=model.omega_n, n_crests=16, r_pr0=0.06)
-    out["check2"] = parametric_level2_check2(hull, kg=KG, model=model, cases=own, service_speed=17.0 * KNOT,
-                                             roll_limit=math.radians(25.0), r_pr0=0.06)
+    out["check1"] = parametric_level2_check1(hull, kg=KG, cases=own, service_speed=17.0 * KNOT, zeta=hull_model,
+                                             n_crests=16, r_pr0=0.06)   # the damping at each speed
+    out["check2"] = parametric_level2_check2(hull, kg=KG, model=hull_model, cases=own, service_speed=17.0 * KNOT,
+                                             roll_limit=math.radians(25.0))
     out["dead1"] = dead_ship_level1(hull, kg=KG, lateral_area=AREA, area_centre_height=CENTRE,
                                     theta1=math.radians(20.0))
     lever = float(out["dead1"].dataset.wind_lever)
@@ -75,11 +77,13 @@ def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):
 
 
 def text(hull_model, out) -> str:
-    """The printout: the roll model, then every report (what the README shows)."""
+    """The printout: the roll model, then every report and the values missing, once (what the README shows)."""
     m = hull_model.model
+    fast = hull_model.damping_at(15.5 * KNOT)
     parts = [f"KVLCC2 roll model from the hull: omega_n {m.omega_n:.4f} rad/s, zeta {m.zeta:.5f}, quadratic damping "
-             f"{m.quadratic_damping:.4f} 1/rad, GM {hull_model.gm:.4f} m, I_total {hull_model.total_inertia:.4e} kg m^2"]
-    parts += [r.report() for r in out.values()]
+             f"{m.quadratic_damping:.4f} 1/rad at 0 kn (zeta {fast.zeta:.5f}, {fast.a:.4f} 1/rad at 15.5 kn), "
+             f"GM {hull_model.gm:.4f} m, I_total {hull_model.total_inertia:.4e} kg m^2"]
+    parts.append(Assessment(results=list(out.values())).report())
     return "\n\n".join(parts)
 
 

@@ -112,18 +112,21 @@ def _block_seaway(ns):  # seaway: counted probabilities with their intervals, fe
 
 
 def _block_sgisc(ns):  # KVLCC2 level 1: GM_C 5.7366, 5.5696 .. 5.8236, Delta GM1 0.1270, ratio 0.02214, undetermined;
-    # level 2 in the ship's own wave: h 0.0210, C_i 0 at 15.5 kn, 1 at 17 kn, unstable from 15.98 kn
+    # level 2 in the ship's own wave: h 0.0210, C_i 0 at 15.5 kn, 1 at 17 kn, unstable 15.87-16.09 kn in head seas
     ds = ns["level1"].dataset
     assert float(ds.gm) == pytest.approx(5.7366, abs=5e-5)
     assert float(ds.gm_wave_min) == pytest.approx(5.5696, abs=5e-5)
     assert float(ds.gm_wave_max) == pytest.approx(5.8236, abs=5e-5)
     assert float(ds.delta_gm) == pytest.approx(0.1270, abs=5e-5)
     assert float(ds.delta_gm_ratio) == pytest.approx(0.02214, abs=5e-6)
-    assert ns["level1"].outcome == "undetermined" and "not found: the level 1 standard R_PR" in ns["level1"].report()
+    assert ns["level1"].outcome == "undetermined" and "missing (no standard file given): R_PR;" in ns["level1"].report()
     l2 = ns["level2"].dataset  # the last loop: 17 kn
     assert float(l2.modulation[0]) == pytest.approx(0.0210, abs=5e-5)
     assert l2.case_index.values.tolist() == [1] and float(l2.c1) == 1.0
-    assert float(l2.unstable_speed[0]) / ns["knot"] == pytest.approx(15.98, abs=5e-3)
+    assert float(l2.unstable_speed[0]) / ns["knot"] == pytest.approx(15.87, abs=5e-3)
+    band = l2.sel(wave_heading=math.pi, method="nearest")
+    assert float(band.unstable_band_upper[0, 0]) / ns["knot"] == pytest.approx(16.09, abs=5e-3)
+    assert "head seas unstable 15.87-16.09 kn (stable elsewhere from 0 to 17.00 kn)" in ns["level2"].report()
     low = ns["parametric_level2_check1"](ns["ship"], kg=18.6, cases=ns["own_wave"], service_speed=15.5 * ns["knot"],
                                          zeta=0.0049, omega_n=0.3007, n_crests=16, r_pr0=0.06)
     assert float(low.dataset.c1) == 0.0 and low.outcome == "not vulnerable"
@@ -139,7 +142,7 @@ def _block_dead_ship(ns):  # KVLCC2 with the assumed windage: lw1 0.01094 m, the
     w, cs = l2.sea_state_probability.values, l2.short_term_index.values
     assert float(l2.dead_ship_index) == pytest.approx(float((w * cs).sum()), rel=1e-12)
     assert float(l2.dead_ship_index_lower) <= float(l2.dead_ship_index) <= float(l2.dead_ship_index_upper)
-    assert ns["dead"].results[1].outcome == "undetermined" and "not found: the dead-ship level 2 standard R_DS0" in \
+    assert ns["dead"].results[1].outcome == "undetermined" and "missing (no standard file given): R_DS0;" in \
         ns["dead"].report()
 
 

@@ -36,7 +36,7 @@ def test_the_readme_prints_parametric_level1_and_dead_ship_level1_as_computed():
 
     dead1 = dead_ship_level1(hull, kg=k.KG, lateral_area=k.AREA, area_centre_height=k.CENTRE,
                              theta1=math.radians(20.0))
-    for report in (level1.report(), dead1.report()):
+    for report in (level1.report(missing=False), dead1.report(missing=False)):
         assert report in block  # every line, every digit, in order
 
 

@@ -112,3 +112,63 @@ def test_the_readme_band_of_the_own_wave_at_the_zero_speed_damping():
     lo, hi = float(head.unstable_band_lower[0, 0]) / KNOT, float(head.unstable_band_upper[0, 0]) / KNOT
     assert 15.5 < lo < hi < 17.0 and float(res.dataset.unstable_speed[0]) / KNOT == pytest.approx(lo)
     assert "head seas unstable" in res.report() and "(stable elsewhere from 0 to 17.00 kn)" in res.report()
+
+
+def _ikeda_zeta(hm, u):
+    """The damping ratio at speed u by a direct call of Ikeda's method (not through the roll model's cache)."""
+    from shiproll.hull.damping import ikeda, split_damping
+
+    comp = ikeda(hm.hull, hm.omega_n, hm.amplitude, kg=hm.kg, speed=u, wave_damping=hm.wave_damping)
+    b1, _ = split_damping(hm.omega_n, comp.roll_amplitude.values, comp.total.values)
+    return b1 / (2.0 * hm.total_inertia * hm.omega_n)
+
+
+def test_a_hull_roll_model_knows_its_damping_against_speed_and_the_dead_ship_takes_it_at_rest(tmp_path):
+    import shiproll as sr
+    from shiproll.hull.rollmodel import roll_model
+
+    box = Hull.box(length=20.0, beam=4.0, depth=3.0, draught=1.5, n=(8, 4, 3))
+    hm = roll_model(box, kg=1.5, kxx=1.4, cache_dir=tmp_path, speed=2.0)
+    assert hm.speed == 2.0 and hm.model.zeta == pytest.approx(_ikeda_zeta(hm, 2.0), rel=1e-12)
+    for u in (0.0, 1.0, 3.0):
+        d = hm.damping_at(u)
+        assert d.zeta == pytest.approx(_ikeda_zeta(hm, u), rel=1e-12) and d.speed == u
+        assert hm.damping_at(u) is d  # cached per speed
+    assert hm.damping_at(0.0).zeta < hm.damping_at(3.0).zeta  # the lift term grows with speed
+    rest = hm.at_speed(0.0)
+    assert rest.total_inertia == hm.total_inertia and rest.omega_n == hm.omega_n and rest.speed == 0.0
+    assert rest.model.restoring is hm.model.restoring and rest.model.zeta == hm.damping_at(0.0).zeta
+    case = sr.seaway.DeadShip(hm, sr.seaway.SeaState(hs=1.0, tp=6.0))
+    assert case.model.zeta == hm.damping_at(0.0).zeta != hm.model.zeta  # no way: the damping at rest
+    with pytest.raises(ValueError, match="Froude number"):
+        hm.damping_at(20.0)
+
+
+@pytest.mark.slow
+def test_kvlcc2_parametric_roll_at_its_own_speed_bands_equal_an_independent_scan(tmp_path):
+    """KVLCC2 from its section table, the roll model from the hull (BEM): check 1 at a 15.5 kn service speed
+    uses the 15.5 kn damping; in two waves over 0-17 kn its unstable bands equal the independent scan with the
+    damping of Ikeda's method at each speed; check 2 runs each speed with that speed's damping."""
+    import logging
+
+    from shiproll.hull.rollmodel import roll_model
+    from shiproll.sgisc import parametric_level2_check2
+
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    hull = kvlcc2()
+    hm = roll_model(hull, kg=18.6, kxx=23.2, cache_dir=tmp_path)
+    own = WaveCases([320.0], [320.0 / 60], [1.0], source="own wave")
+    at = parametric_level2_check1(hull, kg=18.6, cases=own, service_speed=15.5 * KNOT, zeta=hm, n_crests=16,
+                                  r_pr0=0.06)
+    z155 = _ikeda_zeta(hm, 15.5 * KNOT)
+    assert float(at.dataset.damping_ratio) == pytest.approx(z155, rel=1e-12) and z155 > 5 * hm.model.zeta
+    assert float(at.dataset.damping_ratio_at_speed[-1]) == pytest.approx(z155, rel=1e-12)
+    assert f"{z155:.5g} at 15.50 kn" in at.report()
+    two = WaveCases([320.0, 320.0], [320.0 / 60, 320.0 / 20], [0.5, 0.5], source="own wave and a steep one")
+    res = parametric_level2_check1(hull, kg=18.6, cases=two, service_speed=17.0 * KNOT, zeta=hm, n_crests=16,
+                                   r_pr0=0.06)
+    assert check_bands_against_scan(res, lambda u: _ikeda_zeta(hm, u), 17.0 * KNOT) >= 1
+    c2 = parametric_level2_check2(hull, kg=18.6, model=hm, cases=own, service_speed=17.0 * KNOT,
+                                  roll_limit=math.radians(25.0), n_crests=8, n_heels=5, n_speeds=2, periods=40)
+    for u, z in zip(c2.dataset.ship_speed.values, c2.dataset.damping_ratio_at_speed.values):
+        assert z == pytest.approx(_ikeda_zeta(hm, float(u)), rel=1e-12)

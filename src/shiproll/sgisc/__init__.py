@@ -13,7 +13,8 @@ in one line. Where the guideline's rule itself was not found the report says whi
   :class:`WaveCases` table, ``C_i`` from the Floquet stability of each case over speed and heading
   (:mod:`~shiproll.sgisc.mathieu_case`), against ``R_PR0``;
 * :func:`parametric_level2_check2` (:mod:`~shiproll.sgisc.parametric_check2`): ``C2 = sum W_i C_i``, ``C_i``
-  from the steady roll of the nonlinear equation with the hull's GZ in the wave against a roll limit, against ``R_PR1``;
+  from the steady roll of the nonlinear equation with the hull's GZ in the wave against a roll limit,
+  against ``R_PR1``;
 * :func:`assess_parametric_roll` (:mod:`~shiproll.sgisc.assess`): level 1, then level 2 check 1 where level 1
   does not clear the ship, as one :class:`Assessment` with ``report()``;
 * :func:`weather_criterion` (:mod:`~shiproll.sgisc.weather`): the IS Code severe wind and rolling criterion,
