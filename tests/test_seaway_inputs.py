@@ -89,14 +89,15 @@ def test_the_slope_moment_is_omega_n_squared_times_the_wave_slope():
     wave_seed, _ = case.seeds(4, 1)[0]
     a, w, eps = sea.components(32, wave_seed)
     t = np.linspace(0.0, 50.0, 11)
-    k = w**2 / 9.80665
+    k = w**2 / sr.constants.G  # the package's one gravity
     slope = np.sum(a[:, None] * k[:, None] * np.sin(w[:, None] * t + eps[:, None]), axis=0)
     xi = case.excitation(seed=4, realisation=0, n_components=32)
     np.testing.assert_allclose(xi(t, m), 0.7 * 0.8**2 * slope, atol=1e-12)
 
 
 class _Hull:
-    """A hull roll model reduced to what the wave moment uses: an analytic F4(omega) and I_total."""
+    """A hull roll model reduced to what the wave moment uses: an F4(omega) linear in omega (so that its
+    linear interpolation is exact) and I_total."""
 
     def __init__(self):
         self.model = sr.RollModel(0.9, zeta=0.05)
@@ -104,35 +105,48 @@ class _Hull:
 
     def excitation_moment(self, omegas, heading=math.pi / 2):
         w = np.asarray(omegas, float)
-        return 1e5 * w**2 * np.exp(-1j * (0.3 + 0.2 * w))
+        return 1e5 * ((2.0 * w - 0.5) + 1j * (0.3 - 1.5 * w))
 
 
-def _compare(hull, n_bem):
-    from shiproll.hull.rollmodel import HullRollModel
-
-    case = DeadShip(hull, SeaState(hs=1.0, tp=6.0), n_bem=n_bem)
-    wave_seed, _ = case.seeds(2, 1)[0]
-    ours = case.excitation(seed=2, realisation=0, n_components=40)
-    theirs = HullRollModel.irregular_sea(hull, 1.0, 6.0, n_components=40, seed=wave_seed, n_bem=n_bem)
-    t = np.linspace(0.0, 60.0, 13)
-    np.testing.assert_allclose(ours(t, hull.model), theirs(t, hull.model), rtol=1e-9,
-                               atol=1e-12 * np.abs(theirs(t, hull.model)).max())
-    assert case.total_inertia == hull.total_inertia and case.hull is hull
+def _f4_moment(f4, inertia, a, w, eps, t):
+    """Re(F4 a exp(-i (w t + eps))) / I_total summed over the components: the moment of the waves a cos(w t + eps)."""
+    return np.real(f4[:, None] * a[:, None] * np.exp(-1j * (w[:, None] * t + eps[:, None]))).sum(axis=0) / inertia
 
 
 def test_with_a_hull_the_moment_is_f4_over_the_total_inertia():
-    """F4 / I_total: the same terms as HullRollModel.irregular_sea for the same wave seed (an analytic F4)."""
-    _compare(_Hull(), n_bem=8)
+    """The waves a cos(w t + eps) at G give Re(F4 a exp(-i (w t + eps))) / I_total, in the seaway and from the hull."""
+    from shiproll.hull.rollmodel import HullRollModel
+
+    hull = _Hull()
+    case = DeadShip(hull, SeaState(hs=1.0, tp=6.0), n_bem=8)
+    wave_seed, _ = case.seeds(2, 1)[0]
+    a, w, eps = case.sea.components(40, wave_seed)
+    t = np.linspace(0.0, 60.0, 13)
+    expected = _f4_moment(hull.excitation_moment(w), hull.total_inertia, a, w, eps, t)
+    ours = case.excitation(seed=2, realisation=0, n_components=40)(t, hull.model)
+    np.testing.assert_allclose(ours, expected, rtol=1e-9, atol=1e-12 * np.abs(expected).max())
+    assert case.total_inertia == hull.total_inertia and case.hull is hull
+    # the hull roll model's irregular sea draws the same components for the same seed
+    theirs = HullRollModel.irregular_sea(hull, 1.0, 6.0, n_components=40, seed=wave_seed, n_bem=8)(t, hull.model)
+    np.testing.assert_allclose(theirs, expected, rtol=1e-9, atol=1e-12 * np.abs(expected).max())
 
 
 @pytest.mark.slow
 def test_with_a_bem_hull_the_moment_is_the_hull_models_own(tmp_path):
+    """With the BEM's own F4 at every component frequency, to the interpolation error of 24 frequencies."""
     pytest.importorskip("capytaine")
     from shiproll.hull import Hull
     from shiproll.hull.rollmodel import roll_model
 
     box = Hull.box(length=10.0, beam=4.0, depth=3.0, draught=1.0, n=(10, 6, 4))
-    _compare(roll_model(box, kg=1.8, kxx=1.5, damping="bem", cache_dir=tmp_path), n_bem=8)
+    r = roll_model(box, kg=1.8, kxx=1.5, damping="bem", cache_dir=tmp_path)
+    case = DeadShip(r, SeaState(hs=1.0, tp=6.0))
+    wave_seed, _ = case.seeds(2, 1)[0]
+    a, w, eps = case.sea.components(40, wave_seed)
+    t = np.linspace(0.0, 60.0, 13)
+    expected = _f4_moment(r.excitation_moment(w), r.total_inertia, a, w, eps, t)
+    ours = case.excitation(seed=2, realisation=0, n_components=40)(t, r.model)
+    assert np.abs(ours - expected).max() < 0.01 * np.abs(expected).max()
 
 
 def test_the_tabulated_moment_gives_the_rk4_solution_of_the_harmonic_sum():

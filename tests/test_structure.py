@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "shiproll"
-DESCRIPTION = {"shiproll.model", "shiproll.excitation", "shiproll.barrier"}
+DESCRIPTION = {"shiproll.model", "shiproll.excitation", "shiproll.barrier", "shiproll.waves", "shiproll.constants"}
 # the description classes evaluate themselves with the compiled physics, at call time, through this entry only
 EVALUATION_ENTRY = "shiproll.engine.evaluate"
 # the one factory that reaches up, at call time: RollModel.from_hull builds the model with the hull's BEM and
@@ -187,3 +187,21 @@ def test_the_licence_ships_with_the_package():
     assert metadata("shiproll")["License-Expression"] == "MIT"
     licences = [f for f in files("shiproll") if f.name == "LICENSE"]
     assert licences and "MIT License" in licences[0].read_text()
+
+
+def test_gravity_is_written_once():
+    """One value of g: shiproll.constants.G; no other module writes a value of its own."""
+    import re
+
+    from shiproll.constants import G
+
+    pattern = re.compile(r"(?<![\d.])9\.8(?:1|0665)(?!\d)")
+    own = []
+    for name, path in MODULES.items():
+        code = "\n".join(line.split("#")[0] for line in path.read_text().splitlines()
+                         if not line.lstrip().startswith((">>>", "...")))
+        if name != "shiproll.constants" and re.search(r"\bg\s*=\s*" + pattern.pattern + r"|\bG\s*=\s*" + pattern.pattern, code):
+            own.append(name)
+    assert not own, f"modules with a gravity of their own (use shiproll.constants.G): {own}"
+    assert G == 9.81
+    assert re.search(r"\bg\s*=\s*" + pattern.pattern, "def f(x, g=9.80665):") and not pattern.search("19.81")

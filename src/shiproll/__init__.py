@@ -45,6 +45,6 @@ def __getattr__(name):
     import importlib
 
     if name in ("io", "analysis", "identify", "resonance", "verification", "basins", "tank", "plotting",
-                "scenario", "ensemble", "status", "hull", "cli", "parametric", "seaway", "sgisc"):
+                "scenario", "ensemble", "status", "hull", "cli", "parametric", "seaway", "sgisc", "waves", "constants"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'shiproll' has no attribute {name!r}")

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import LARGEST, bounded, finite_array, finite_float, nonnegative_float, positive_float
-from .model import G_STANDARD
+from .constants import G
+from .waves import TankSlope, WaveMoment, check_spectrum, draw_components
 
 _EMPTY = np.zeros((0, 3))
 
@@ -154,22 +155,29 @@ class WaveComponent:
     @property
     def wavelength(self) -> float:
         """Deep-water wavelength ``2 pi g / omega^2`` [m]."""
-        return 2.0 * math.pi * G_STANDARD / self.omega**2
+        return 2.0 * math.pi * G / self.omega**2
 
 
-def _wave_factor(alpha0, omega_n, model, g):
+def _omega_n(omega_n, model):
     if omega_n is None:
         if model is None:
             raise ValueError("a wave excitation needs omega_n: pass omega_n= or evaluate it with a model")
         omega_n = model.omega_n
-    return alpha0 * omega_n**2 / (2.0 * g)
+    return omega_n
+
+
+def _check_moment(moment):
+    if moment is not None and not isinstance(moment, WaveMoment):
+        raise TypeError(f"moment must be a wave moment of shiproll.waves (TankSlope, TrueSlope, HullMoment) or None, "
+                        f"got {type(moment).__name__}")
+    return moment
 
 
 @dataclass(frozen=True)
 class WaveExcitation(Excitation):
-    """Multi-frequency wave-slope model of a model in a tank (SPEC 4).
-
-    ``xi = alpha0 omega_n^2 / (2 g) sum_i h_i Omega_i^2 cos(Omega_i t + eps_i)``.
+    """Regular wave components as a roll moment: by default the multi-frequency wave-slope model of a
+    model in a tank (Dostal et al.), ``xi = alpha0 omega_n^2 / (2 g) sum_i h_i Omega_i^2 cos(Omega_i t + eps_i)``
+    (:class:`shiproll.waves.TankSlope`), or through another wave moment (a hull's F4).
 
     Parameters
     ----------
@@ -180,12 +188,23 @@ class WaveExcitation(Excitation):
         Natural frequency [rad/s]; None takes the simulated model's.
     g : float
         Gravity [m/s^2].
+    moment : shiproll.waves.WaveMoment, optional
+        How a wave becomes a roll moment (e.g. :class:`shiproll.waves.HullMoment`); None: the tank's slope
+        formula with ``alpha0``, ``omega_n`` and ``g``.
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> xi = sr.WaveExcitation([sr.WaveComponent(0.01, 5.0)], omega_n=4.0)
+    >>> round(float(xi(0.0)), 6)   # 16 / (2 g) 0.01 * 25
+    0.203874
     """
 
     components: tuple
     alpha0: float = 1.0
     omega_n: float | None = None
-    g: float = G_STANDARD
+    g: float = G
+    moment: WaveMoment | None = None
 
     def __post_init__(self):
         if isinstance(self.components, WaveComponent):
@@ -202,10 +221,18 @@ class WaveExcitation(Excitation):
         if self.omega_n is not None:
             object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
         object.__setattr__(self, "g", positive_float("g", self.g))
+        _check_moment(self.moment)
+
+    def wave_moment(self, model=None) -> WaveMoment:
+        """The wave moment used: ``moment``, or the tank's slope formula."""
+        if self.moment is not None:
+            return self.moment
+        return TankSlope(self.alpha0, _omega_n(self.omega_n, model), self.g)
 
     def harmonics(self, model=None):
-        fac = _wave_factor(self.alpha0, self.omega_n, model, self.g)
-        return np.array([[fac * c.amplitude * c.omega**2, c.omega, c.phase + 0.5 * math.pi] for c in self.components])
+        c = self.components
+        return self.wave_moment(model).harmonics(np.array([x.amplitude for x in c]), np.array([x.omega for x in c]),
+                                                 np.array([x.phase for x in c]))
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,7 +262,7 @@ class TabulatedExcitation(Excitation):
         object.__setattr__(self, "values", v)
 
     @classmethod
-    def from_wave_record(cls, t, eta, alpha0=1.0, omega_n=None, g=G_STANDARD):
+    def from_wave_record(cls, t, eta, alpha0=1.0, omega_n=None, g=G):
         """A wave-gauge record ``eta(t)`` [m] passed through the slope model.
 
         Each Fourier component ``h cos(Omega t + eps)`` becomes ``alpha0 omega_n^2/(2g) h Omega^2 cos(...)``,
@@ -247,7 +274,7 @@ class TabulatedExcitation(Excitation):
         dt = np.diff(t)
         if np.any(dt <= 0) or np.ptp(dt) > 1e-6 * dt.mean():
             raise ValueError("from_wave_record needs uniformly sampled, increasing times; resample the record first")
-        fac = _wave_factor(finite_float("alpha0", alpha0), positive_float("omega_n", omega_n) if omega_n is not None else None, None, g)
+        fac = TankSlope(alpha0, _omega_n(omega_n, None), g).factor
         spec = np.fft.rfft(eta - eta.mean())
         w = 2.0 * math.pi * np.fft.rfftfreq(eta.size, dt.mean())
         xi = np.fft.irfft(fac * w**2 * spec, n=eta.size)
@@ -327,22 +354,13 @@ def _coefficient_rows(name, value):
     return np.ascontiguousarray(arr)
 
 
-def _jonswap(w, hs, tp, gamma):
-    wp = 2.0 * math.pi / tp
-    pm = 5.0 / 16.0 * hs**2 * wp**4 * w**-5.0 * np.exp(-1.25 * (w / wp) ** -4.0)
-    if gamma == 1.0:
-        return pm
-    sigma = np.where(w <= wp, 0.07, 0.09)
-    peak = gamma ** np.exp(-((w - wp) ** 2) / (2.0 * sigma**2 * wp**2))
-    return (1.0 - 0.287 * math.log(gamma)) * pm * peak
-
-
 @dataclass(frozen=True)
 class IrregularSea(Excitation):
     """Irregular long-crested sea from a JONSWAP or Pierson-Moskowitz spectrum, random phases, seeded.
 
     Wave components ``h_i = sqrt(2 S(w_i) dw)`` at frequencies jittered inside equal bins of
-    ``[0.5, 3] omega_p``, then the slope model of :class:`WaveExcitation`.
+    ``[0.5, 3] omega_p`` (:func:`shiproll.waves.draw_components`), then the slope model of
+    :class:`WaveExcitation` (or ``moment``).
 
     Parameters
     ----------
@@ -356,7 +374,14 @@ class IrregularSea(Excitation):
     n_components : int
     seed : int
         Seed of the phases and frequency jitter.
-    alpha0, omega_n, g : as in :class:`WaveExcitation`.
+    alpha0, omega_n, g, moment : as in :class:`WaveExcitation`.
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> sea = sr.IrregularSea(hs=0.1, tp=1.4, n_components=50, seed=2)
+    >>> sea.harmonics(sr.RollModel(4.2)).shape
+    (50, 3)
     """
 
     hs: float
@@ -367,30 +392,21 @@ class IrregularSea(Excitation):
     seed: int = 0
     alpha0: float = 1.0
     omega_n: float | None = None
-    g: float = G_STANDARD
+    g: float = G
+    moment: WaveMoment | None = None
 
     def __post_init__(self):
         positive_float("hs", self.hs)
         positive_float("tp", self.tp)
-        if self.spectrum not in ("jonswap", "pm"):
-            raise ValueError(f"spectrum must be 'jonswap' or 'pm', got {self.spectrum!r}")
-        if self.gamma < 1.0:
-            raise ValueError(f"gamma must be >= 1, got {self.gamma}")
+        check_spectrum(self.spectrum, self.gamma)
         if int(self.n_components) < 1:
             raise ValueError(f"n_components must be at least 1, got {self.n_components}")
+        _check_moment(self.moment)
 
     def components(self) -> tuple:
         """The wave components drawn for this seed."""
-        rng = np.random.default_rng(self.seed)
-        wp = 2.0 * math.pi / self.tp
-        n = int(self.n_components)
-        edges = np.linspace(0.5 * wp, 3.0 * wp, n + 1)
-        dw = edges[1] - edges[0]
-        w = edges[:-1] + dw * rng.uniform(0.0, 1.0, n)
-        gamma = 1.0 if self.spectrum == "pm" else self.gamma
-        amp = np.sqrt(2.0 * _jonswap(w, self.hs, self.tp, gamma) * dw)
-        phase = rng.uniform(0.0, 2.0 * math.pi, n)
+        amp, w, phase = draw_components(self.hs, self.tp, self.n_components, self.seed, self.spectrum, self.gamma)
         return tuple(WaveComponent(a, o, p) for a, o, p in zip(amp, w, phase))
 
     def harmonics(self, model=None):
-        return WaveExcitation(self.components(), self.alpha0, self.omega_n, self.g).harmonics(model)
+        return WaveExcitation(self.components(), self.alpha0, self.omega_n, self.g, self.moment).harmonics(model)

@@ -11,8 +11,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 from ._validation import bounded, finite_array, finite_float, nonnegative_float, positive_float
+from .constants import G
 
-G_STANDARD = 9.80665  # m/s^2, used only where the caller does not give g
+G_STANDARD = G  # the package's gravity (shiproll.constants.G), under its former name
 
 
 @dataclass(frozen=True)
@@ -201,7 +202,7 @@ class RollModel:
     @classmethod
     def from_physical(cls, *, displacement, inertia, gm=None, gz=None, linear_damping=0.0,
                       quadratic_damping=0.0, cubic_damping=0.0, friction_moment=0.0,
-                      g=G_STANDARD) -> "RollModel":
+                      g=G) -> "RollModel":
         """Build the model from physical quantities.
 
         Parameters

@@ -7,10 +7,10 @@ import math
 import numpy as np
 
 from ._validation import positive_float
-from .model import G_STANDARD
+from .constants import G
 
 
-def sloshing_frequency(length, depth, mode=1, g=G_STANDARD):
+def sloshing_frequency(length, depth, mode=1, g=G):
     """Natural frequency of free-surface mode ``m`` of a rectangular tank [rad/s].
 
     ``omega_m^2 = (2 m pi / L) g tanh(2 m pi H / L)`` (surface tension neglected): the formula the experiments of
@@ -45,7 +45,7 @@ def sloshing_frequency(length, depth, mode=1, g=G_STANDARD):
     return float(w) if np.ndim(w) == 0 else w
 
 
-def free_surface_frequency(length, depth, n=1, g=G_STANDARD):
+def free_surface_frequency(length, depth, n=1, g=G):
     """Natural frequency of free-surface mode ``n`` of a rectangular tank [rad/s], every mode.
 
     ``omega_n^2 = k_n g tanh(k_n H)`` with ``k_n = n pi / L``, ``n = 1, 2, ...`` (surface tension neglected).

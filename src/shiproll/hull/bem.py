@@ -19,6 +19,7 @@ import numpy as np
 
 from .._metadata import attrs
 from .._validation import finite_array, positive_float
+from ..constants import G
 
 CACHE_VERSION = 1
 
@@ -106,7 +107,7 @@ def _from_file(path):
     return ds
 
 
-def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=9.81,
+def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=G,
               excitation=True, cache=True, cache_dir=None, n_threads=None, progress=True):
     """Roll added inertia, radiation damping and wave excitation moment about G by Capytaine.
 
@@ -240,7 +241,7 @@ def haskind_damping(ds, rho=None, g=None):
     return w**3 / (4 * math.pi * rho * g**3) * integral if beta.size > 2 else np.full(w.shape, np.nan)
 
 
-def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=1025.0, g=9.81, cache=True,
+def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=1025.0, g=G, cache=True,
                       cache_dir=None, progress=False):
     """Stern et al. (2001) mesh convergence of A44 and B44 at one frequency over three hulls.
 

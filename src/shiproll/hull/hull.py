@@ -11,6 +11,7 @@ from .._validation import heel_angles, positive_float
 from . import hydrostatics as hs
 from .mesh import checked_surface, read
 from .sections import Sections, loft, read_table
+from ..constants import G
 
 
 @dataclass(frozen=True)
@@ -262,7 +263,7 @@ class Hull:
             return self.draught
         return self._check_draught(draught)
 
-    def hydrostatics(self, *, draught=None, displacement=None, kg=None, rho=1025.0, g=9.81):
+    def hydrostatics(self, *, draught=None, displacement=None, kg=None, rho=1025.0, g=G):
         """Upright hydrostatics at a draught or a displacement (SPEC 13).
 
         Parameters

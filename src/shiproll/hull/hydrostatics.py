@@ -16,7 +16,7 @@ import numpy as np
 
 from ._clip import solve_plane_offset, submerged_sums as submerged_integrals
 
-G = 9.81
+from ..constants import G
 
 
 def upright(tri, draught):

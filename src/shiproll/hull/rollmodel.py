@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import finite_float, nonnegative_float, positive_float
+from ..constants import G
 
 DEFAULT_AMPLITUDE = (math.radians(2.0), math.radians(15.0))
 
@@ -24,7 +25,7 @@ def gz_angles() -> np.ndarray:
     return np.radians(np.concatenate([[0.0, 0.25, 0.5, 1.0, 1.5, 2.0], np.arange(2.5, 180.01, 2.5)]))
 
 
-def check_speed(speed, length, g=9.81) -> float:
+def check_speed(speed, length, g=G) -> float:
     """Forward speed [m/s], refused when its Froude number is above 0.5 (a speed in knots, most likely)."""
     u = nonnegative_float("speed", speed)
     fn = u / math.sqrt(g * length)
@@ -122,23 +123,15 @@ class HullRollModel:
         """Roll moment per unit inertia in a long-crested JONSWAP sea: a sum of :class:`~shiproll.HarmonicMoment`.
 
         Wave components as in :class:`~shiproll.IrregularSea` (same seed, same frequencies and phases), each
-        multiplied by ``F4(omega_i) / I_total``; F4 is solved at ``n_bem`` frequencies over
-        ``[0.5, 3] omega_p`` and interpolated (real and imaginary parts).
+        multiplied by ``F4(omega_i) / I_total`` (:class:`shiproll.waves.HullMoment`: F4 solved at ``n_bem``
+        frequencies over the sea's band and interpolated, real and imaginary parts).
         """
-        from ..excitation import IrregularSea
-
-        sea = IrregularSea(hs, tp, "jonswap", gamma, n_components, seed)
-        comps = sea.components()
-        wp = 2 * math.pi / tp
-        grid = np.linspace(0.5 * wp, 3.0 * wp, int(n_bem))
-        f4 = self.excitation_moment(grid, heading)
-        w = np.array([c.omega for c in comps])
-        f = np.interp(w, grid, f4.real) + 1j * np.interp(w, grid, f4.imag)
         from ..excitation import HarmonicMoment, SumExcitation
+        from ..waves import HullMoment, band, draw_components
 
-        terms = [HarmonicMoment(c.amplitude * abs(fi) / self.total_inertia, c.omega,
-                                c.phase + 0.5 * math.pi - float(np.angle(fi))) for c, fi in zip(comps, f)]
-        return SumExcitation(tuple(terms))
+        moment = HullMoment.solve(self, *band(tp), n_bem, heading)
+        rows = moment.harmonics(*draw_components(hs, tp, n_components, seed, "jonswap", gamma))
+        return SumExcitation(tuple(HarmonicMoment(float(m), float(o), float(p)) for m, o, p in rows))
 
     def report(self) -> str:
         """Plain-text summary of the parts."""
@@ -154,7 +147,7 @@ class HullRollModel:
 
 
 def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=None, speed=0.0, bilge_keels=None,
-               amplitude=DEFAULT_AMPLITUDE, damping="ikeda", eddy_variant=None, rho=1025.0, g=9.81, nu=1.14e-6, lid=True,
+               amplitude=DEFAULT_AMPLITUDE, damping="ikeda", eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, lid=True,
                cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20) -> HullRollModel:
     """Build the roll model of a hull (SPEC 13); see :meth:`shiproll.RollModel.from_hull` for the parameters.
 

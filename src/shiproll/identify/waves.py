@@ -11,7 +11,7 @@ from scipy.optimize import least_squares
 from .._validation import finite_float
 from ..analysis.spectral import spectrum
 from ..excitation import WaveComponent, WaveExcitation
-from ..model import G_STANDARD
+from ..constants import G
 from . import _checks
 from .fitresult import FitResult, covariance
 
@@ -38,7 +38,7 @@ class WaveFit(FitResult):
     data: np.ndarray = field(repr=False)
     best_fit: np.ndarray = field(repr=False)
 
-    def excitation(self, alpha0: float = 1.0, omega_n: float | None = None, g: float = G_STANDARD) -> WaveExcitation:
+    def excitation(self, alpha0: float = 1.0, omega_n: float | None = None, g: float = G) -> WaveExcitation:
         """The roll excitation of these waves by the slope model of SPEC 4 (see :class:`~shiproll.WaveExcitation`).
 
         Parameters

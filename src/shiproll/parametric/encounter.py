@@ -24,7 +24,7 @@ from .._metadata import attrs
 from .._validation import finite_array, nonnegative_float, positive_float
 from .mathieu import mathieu_chart
 
-G = 9.81
+from ..constants import G
 
 
 def speeds_and_headings(speed, heading):

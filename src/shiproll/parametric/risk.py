@@ -19,13 +19,14 @@ from .._validation import nonnegative_float, positive_float
 from .encounter import encounter_frequency, gm_modulation, speeds_and_headings, wave_frequency
 from .mathieu import mathieu_chart
 from .wave import gz_in_waves
+from ..constants import G
 
 N_CRESTS = 16
 LONGEST = 20.0  # headings whose wave along the ship is longer than 20 wave lengths are left out (NaN)
 
 
 def risk_over_headings(hull, omega_n, *, wave_length, wave_height, speed, heading, kg, zeta=0.0,
-                       displacement=None, draught=None, rho=1025.0, g=9.81):
+                       displacement=None, draught=None, rho=1025.0, g=G):
     """Floquet growth rate and stability of the upright ship over speeds and headings in a regular wave.
 
     Parameters

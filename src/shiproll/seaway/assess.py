@@ -56,7 +56,7 @@ def _config(spec):
 
 
 def assess(ship, diagram: ScatterDiagram, *, exposure, realisations, seed=0, wind=None, alpha0=1.0, inertia=None,
-           angles=None, capsize_angle=None, n_components=200, level=0.95, store=None, overwrite=False,
+           angles=None, capsize_angle=None, n_components=None, level=0.95, store=None, overwrite=False,
            scheduler=None, on_cell=None, **run_options) -> xr.Dataset:
     """Probabilities of capsize and of exceeding each angle within ``exposure``, per sea state and long-term.
 
@@ -114,7 +114,7 @@ def assess(ship, diagram: ScatterDiagram, *, exposure, realisations, seed=0, win
     ang = _angles(angles, min(hi, -lo))
     spec = dict(diagram=diagram, ship=ship, wind=wind, alpha0=float(alpha0), inertia=inertia, exposure=T,
                 realisations=R, seed=int(seed), angles=ang, capsize_angle=capsize_angle,
-                n_components=int(n_components), run_options=dict(run_options))
+                n_components=None if n_components is None else int(n_components), run_options=dict(run_options))
     DeadShip(ship, SeaState(hs=float(diagram.hs[0]), tz=float(diagram.tz[0])), wind=wind, alpha0=alpha0,
              inertia=inertia)  # refuse bad ship or wind input before any work
     cells = [k for k, (_, _, p) in enumerate(diagram.cells()) if p > 0.0]
@@ -189,7 +189,8 @@ def _dataset(diagram, ang, results, T, level, spec):
               "angle": ("angle", ang, attrs("exceedance_angle"))}
     return xr.Dataset(data, coords=coords, attrs={
         "exposure": T, "realisations": spec["realisations"], "seed": spec["seed"], "confidence_level": level,
-        "spectrum": diagram.spectrum, "gamma": diagram.gamma, "n_components": spec["n_components"],
+        "spectrum": diagram.spectrum, "gamma": diagram.gamma,
+        "n_components": "converged for each sea state" if spec["n_components"] is None else spec["n_components"],
         "note": "long_term_* = sum over sea states of probability x short-term value; the bounds are sums of the "
                 "sea states' exact bounds (conservative, not a joint interval); sea states of probability 0 are "
                 "not simulated (NaN)"})

@@ -1,11 +1,14 @@
-"""A ship in a sea state with wind: the roll moment per unit inertia of each realisation (issue 10, item 1).
+"""A ship in a sea state with wind: the roll moment per unit inertia of each realisation.
 
 Waves act through the hull's ``F4(omega) / I_total`` where a :class:`~shiproll.hull.rollmodel.HullRollModel`
-is given (F4 solved once on a frequency grid over the sea's band and interpolated), otherwise through
-the **effective wave slope** ``xi = omega_n^2 alpha0 k a sin(...)`` with ``k = omega^2 / g``, the wave
-slope amplitude of a deep-water component of amplitude ``a`` (beam seas). Wind adds its steady and
-gusty moment divided by ``I_total``. Realisation ``k`` of seed ``s`` draws its wave and gust phases
-from ``numpy.random.SeedSequence(s).spawn``, so it is the same whichever batch or worker runs it.
+is given (F4 solved once on a frequency grid over the sea's band and interpolated) or a roll model that
+carries its hull's F4 table (:class:`shiproll.waves.ModelWithWaveMoment`, from a scenario file), otherwise
+through the **effective wave slope** ``xi = omega_n^2 alpha0 k a sin(...)`` with ``k = omega^2 / g``, the
+wave slope amplitude of a deep-water component of amplitude ``a`` (beam seas); :mod:`shiproll.waves` holds
+all three. Wind adds its steady and gusty moment divided by ``I_total``. Realisation ``k`` of seed ``s``
+draws its wave and gust phases from ``numpy.random.SeedSequence(s).spawn``, so it is the same whichever
+batch or worker runs it. Without a component count, wave and gust components are placed where the roll
+responds, as many as make its statistics converge (:func:`shiproll.waves.converged_bins`).
 """
 
 from __future__ import annotations
@@ -16,8 +19,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import finite_float, positive_float
+from ..constants import G
 from ..excitation import ConstantMoment, HarmonicMoment, SumExcitation
-from ..model import G_STANDARD, RollModel
+from ..model import RollModel
+from ..waves import HullMoment, ModelWithWaveMoment, TrueSlope, WaveMoment, converged_bins
 from .sea import SeaState
 from .wind import Wind
 
@@ -28,8 +33,9 @@ class DeadShip:
 
     Parameters
     ----------
-    ship : RollModel or HullRollModel
-        The roll model (per unit total inertia). A ``HullRollModel`` brings its ``F4`` and ``I_total``.
+    ship : RollModel, HullRollModel or shiproll.waves.ModelWithWaveMoment
+        The roll model (per unit total inertia). A ``HullRollModel`` (or a model with its hull's wave
+        moment) brings its ``F4`` and ``I_total``.
     sea : SeaState
     wind : Wind, optional
     alpha0 : float
@@ -59,7 +65,7 @@ class DeadShip:
     inertia: float | None = None
     heading: float = math.pi / 2
     n_bem: int = 24
-    g: float = G_STANDARD
+    g: float = G
     _f4: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self):
@@ -84,13 +90,26 @@ class DeadShip:
 
     @property
     def hull(self):
-        """The hull roll model, or None (effective wave slope)."""
-        return self.ship if hasattr(self.ship, "excitation_moment") else None
+        """The hull roll model (or model with its hull's wave moment), or None (effective wave slope)."""
+        s = self.ship
+        return s if hasattr(s, "excitation_moment") or isinstance(s, ModelWithWaveMoment) else None
 
     @property
     def total_inertia(self) -> float | None:
         """``I_total`` [kg m^2] (the hull's, else ``inertia``)."""
         return self.hull.total_inertia if self.hull is not None else self.inertia
+
+    def wave_moment(self) -> WaveMoment:
+        """How the waves become a roll moment: the hull's ``F4 / I_total``, else the effective wave slope."""
+        if "moment" not in self._f4:
+            if self.hull is None:
+                m = TrueSlope(self.alpha0, self.model.omega_n, self.g)
+            elif isinstance(self.ship, ModelWithWaveMoment):
+                m = self.ship.hull_moment(self.heading)
+            else:
+                m = HullMoment.solve(self.hull, *self.sea.band, self.n_bem, self.heading)
+            self._f4["moment"] = m
+        return self._f4["moment"]
 
     def roll_transfer(self, omega) -> np.ndarray:
         """Complex roll moment per unit inertia per metre of wave amplitude [1/(s^2 m)], ``exp(i omega t)``.
@@ -99,36 +118,63 @@ class DeadShip:
         without: ``-i alpha0 omega_n^2 omega^2 / g`` (the slope ``k a sin(omega t + eps)`` of the wave
         ``a cos(omega t + eps)``).
         """
-        w = np.asarray(omega, dtype=float)
-        if self.hull is None:
-            return -1j * self.alpha0 * self.model.omega_n**2 * w**2 / self.g
-        if "grid" not in self._f4:
-            lo, hi = self.sea.band
-            grid = np.linspace(lo, hi, int(self.n_bem))
-            self._f4.update(grid=grid, f4=np.asarray(self.hull.excitation_moment(grid, self.heading)))
-        grid, f4 = self._f4["grid"], self._f4["f4"]
-        f = np.interp(w, grid, f4.real) + 1j * np.interp(w, grid, f4.imag)
-        return np.conj(f) / self.hull.total_inertia
+        return self.wave_moment().transfer(omega)
 
     def moment_density(self, omega) -> np.ndarray:
         """One-sided spectral density of the wave roll moment per unit inertia [1/s^4 s/rad]."""
-        return np.abs(self.roll_transfer(omega)) ** 2 * self.sea.density(omega)
+        return self.wave_moment().density(omega, self.sea.density(omega))
+
+    def wave_bins(self) -> tuple[np.ndarray, float]:
+        """Bin edges [rad/s] of the default wave components and the effective components the roll holds."""
+        if "wave_bins" not in self._f4:
+            self._f4["wave_bins"] = converged_bins(*self.sea.band, self.moment_density, self.model.omega_n,
+                                                   self.model.zeta)
+        return self._f4["wave_bins"]
+
+    def gust_bins(self) -> tuple[np.ndarray, float] | None:
+        """Bin edges [rad/s] of the default gust components and their effective count (None: no default gusts)."""
+        w = self.wind
+        if w is None or not w.gusts or w.speed == 0.0 or w.n_components is not None:
+            return None
+        if "gust_bins" not in self._f4:
+            self._f4["gust_bins"] = w.gust_bins(self.model)
+        return self._f4["gust_bins"]
+
+    def components_used(self, n_components=None) -> dict:
+        """``{"wave": count, "wave_effective": N_eff or NaN, "gust": count, "gust_effective": ...}`` of a realisation."""
+        out = {"wave": int(n_components) if n_components is not None else self.wave_bins()[0].size - 1,
+               "wave_effective": math.nan if n_components is not None else self.wave_bins()[1],
+               "gust": 0, "gust_effective": math.nan}
+        w = self.wind
+        if w is not None and w.gusts and w.speed > 0.0:
+            gb = self.gust_bins()
+            out["gust"] = int(w.n_components) if gb is None else gb[0].size - 1
+            out["gust_effective"] = math.nan if gb is None else gb[1]
+        return out
 
     def seeds(self, seed: int, realisations: int) -> list:
         """Per-realisation ``(wave seed, gust seed)`` integers from ``SeedSequence(seed)``."""
         return [tuple(int(x) for x in child.generate_state(2, np.uint32))
                 for child in np.random.SeedSequence(int(seed)).spawn(int(realisations))]
 
-    def excitation(self, *, seed: int, realisation: int, n_components: int = 200, _seeds=None):
-        """The roll moment per unit inertia of one realisation: a sum of harmonic terms (and a constant)."""
+    def excitation(self, *, seed: int, realisation: int, n_components: int | None = None, _seeds=None):
+        """The roll moment per unit inertia of one realisation: a sum of harmonic terms (and a constant).
+
+        ``n_components`` wave components in equal bins of the sea's band; None: the bins of
+        :meth:`wave_bins`, placed where the roll responds and as many as make its statistics converge.
+        """
         wave_seed, gust_seed = (_seeds or self.seeds(seed, realisation + 1))[realisation]
-        a, w, eps = self.sea.components(n_components, wave_seed)
-        h = self.roll_transfer(w) * a  # xi = Re(h exp(i (w t + eps))) = |h| sin(w t + eps + arg h + pi/2)
-        terms = [HarmonicMoment(float(m), float(o), float(p))
-                 for m, o, p in zip(np.abs(h), w, (eps + np.angle(h) + 0.5 * math.pi) % (2.0 * math.pi))]
+        if n_components is None:
+            a, w, eps = self.sea.components(0, wave_seed, edges=self.wave_bins()[0])
+        else:
+            a, w, eps = self.sea.components(n_components, wave_seed)
+        rows = self.wave_moment().harmonics(a, w, eps)  # xi = Re(H a exp(i (w t + eps))) = |H a| sin(... + arg + pi/2)
+        terms = [HarmonicMoment(float(m), float(o), float(p)) for m, o, p in rows]
         if self.wind is not None:
             inertia = self.total_inertia
             if self.wind.steady_moment != 0.0:
                 terms.append(ConstantMoment(self.wind.steady_moment / inertia))
-            terms += [HarmonicMoment(m / inertia, o, p) for m, o, p in self.wind.gust_components(gust_seed)]
+            gb = self.gust_bins()
+            gusts = self.wind.gust_components(gust_seed, model=self.model, edges=None if gb is None else gb[0])
+            terms += [HarmonicMoment(m / inertia, o, p) for m, o, p in gusts]
         return SumExcitation(tuple(terms))

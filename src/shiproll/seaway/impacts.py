@@ -26,7 +26,7 @@ from .run import check_exposure
 from .statistics import poisson_rate
 
 
-def impacts(case: DeadShip, barrier: Barrier, *, exposure, realisations, seed=0, warmup=None, n_components=200,
+def impacts(case: DeadShip, barrier: Barrier, *, exposure, realisations, seed=0, warmup=None, n_components=None,
             capsize_angle=None, level=0.95, rtol=1e-8, atol=1e-10) -> xr.Dataset:
     """Impacts of ``realisations`` of ``exposure`` seconds against ``barrier``.
 

@@ -95,7 +95,7 @@ def _reduce(ds, i0, dt, T, ang, ns, record) -> dict:
 
 
 def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=None, sample_dt=None,
-        steps_per_sample=4, n_components=200, capsize_angle=None, record=False, batch=64, forcing="table",
+        steps_per_sample=4, n_components=None, capsize_angle=None, record=False, batch=64, forcing="table",
         max_work=None) -> xr.Dataset:
     """Simulate ``realisations`` of ``exposure`` seconds of a ship in a seaway.
 
@@ -118,9 +118,12 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
         Sampling interval [s]; default a tenth of the shortest period present (natural, wave, gust).
     steps_per_sample : int
         RK4 steps per sample.
-    n_components : int
-        Wave components per realisation. Their frequencies are jittered inside equal bins, so the record
-        does not repeat after ``2 pi / dw`` as one of equally spaced components would.
+    n_components : int, optional
+        Wave components per realisation, in equal bins of the sea's band. Their frequencies are jittered
+        inside the bins, so the record does not repeat after ``2 pi / dw`` as one of equally spaced
+        components would. None (default): bins placed where the roll responds, as many as make the roll
+        hold ``shiproll.waves.EFFECTIVE_COMPONENTS`` effective components (:meth:`DeadShip.wave_bins`);
+        the counts used and the effective components of waves and gusts are in the attributes.
     capsize_angle : None, float, (port, starboard) or False
         As for :func:`shiproll.simulate` (default: the angles of vanishing stability).
     record : bool
@@ -169,7 +172,8 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
     i0 = int(round(wu / dt))
     ns = i0 + int(math.ceil(T / dt))
     steps = count("steps_per_sample", steps_per_sample, minimum=4)
-    ncomp = count("n_components", n_components)
+    ncomp = None if n_components is None else count("n_components", n_components)
+    used = case.components_used(ncomp)
     seeds = case.seeds(seed, n)
     batches = []
 
@@ -212,9 +216,10 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
         coords["time"] = ("time", dt * np.arange(ns - i0), attrs("time"))
     sea, wind = case.sea, case.wind
     meta = {"exposure": T, "warmup": i0 * dt, "sample_dt": dt, "steps_per_sample": steps, "seed": int(seed),
-            "n_components": ncomp, "hs": sea.hs, "tp": sea.tp, "tz": sea.tz, "spectrum": sea.spectrum,
-            "gamma": sea.gamma, "alpha0": case.alpha0, "roll_moment": "hull F4 / I_total" if case.hull is not None
-            else "effective wave slope", "capsize_angle_starboard": hi_cap, "capsize_angle_port": lo_cap,
+            "n_components": used["wave"], "effective_wave_components": used["wave_effective"],
+            "gust_components": used["gust"], "effective_gust_components": used["gust_effective"], "hs": sea.hs, "tp": sea.tp, "tz": sea.tz, "spectrum": sea.spectrum,
+            "gamma": sea.gamma, "alpha0": case.alpha0, "roll_moment": case.wave_moment().name,
+            "capsize_angle_starboard": hi_cap, "capsize_angle_port": lo_cap,
             "wind_speed": wind.speed if wind else 0.0, "wind_gusts": "Davenport (1961)" if wind and wind.gusts else "none",
             "method": "ensemble lockstep RK4, one system per realisation", "forcing": forcing,
             "note": "times from the start of the exposure, after the warm-up from rest; realisations that capsize "

@@ -1,8 +1,8 @@
-"""A sea state: wave spectrum, significant height, peak or zero-crossing period (issue 10, item 1).
+"""A sea state: wave spectrum, significant height, peak or zero-crossing period.
 
-The spectrum is the one :class:`shiproll.IrregularSea` samples (JONSWAP, or Pierson-Moskowitz as
-JONSWAP with ``gamma = 1``); realisations are drawn by it, so a seed gives the same wave components here
-and there.
+The spectrum, its band and the drawing of components are those of :mod:`shiproll.waves` (JONSWAP, or
+Pierson-Moskowitz as JONSWAP with ``gamma = 1``), which :class:`shiproll.IrregularSea` uses too, so a seed
+gives the same wave components here and there.
 """
 
 from __future__ import annotations
@@ -14,16 +14,15 @@ import numpy as np
 from scipy import integrate
 
 from .._validation import finite_float
-from ..excitation import IrregularSea, _jonswap
+from ..waves import BAND, SPECTRA, WaveComponents, band, check_spectrum, draw_components, draw_in_bins, jonswap
 
-SPECTRA = ("jonswap", "pm")
-BAND = (0.5, 3.0)  # the band of IrregularSea, in multiples of the peak frequency
+__all__ = ["SeaState", "BAND", "SPECTRA"]
 
 
 def _tz_over_tp(gamma: float) -> float:
     """``Tz / Tp`` of the JONSWAP shape with peak enhancement ``gamma`` (full spectrum, m0 and m2)."""
     wp = 1.0
-    s = lambda w: float(_jonswap(np.array([w]), 4.0, 2.0 * math.pi / wp, gamma)[0])  # noqa: E731 (shape only)
+    s = lambda w: float(jonswap(np.array([w]), 4.0, 2.0 * math.pi / wp, gamma)[0])  # noqa: E731 (shape only)
     m0 = m2 = 0.0
     for lo, hi in ((0.1, 1.0), (1.0, 3.0), (3.0, math.inf)):  # the spectrum vanishes like exp(-1.25 w^-4) below
         m0 += integrate.quad(s, lo, hi, limit=400, epsabs=0.0, epsrel=1e-11)[0]
@@ -67,11 +66,7 @@ class SeaState:
             raise ValueError(f"the significant wave height hs={hs} m is not positive; a wave spectrum cannot have a "
                              "negative or zero height, pass hs > 0 in metres")
         object.__setattr__(self, "hs", hs)
-        if self.spectrum not in SPECTRA:
-            raise ValueError(f"spectrum must be one of {SPECTRA}, got {self.spectrum!r}")
-        gamma = 1.0 if self.spectrum == "pm" else finite_float("gamma", self.gamma)
-        if gamma < 1.0:
-            raise ValueError(f"gamma={gamma} is below 1; the JONSWAP peak enhancement is >= 1 (3.3 is the mean)")
+        gamma = check_spectrum(self.spectrum, self.gamma)
         object.__setattr__(self, "gamma", gamma)
         if (self.tp is None) == (self.tz is None):
             raise ValueError(f"give exactly one of tp (peak period) and tz (zero-crossing period) in s, got "
@@ -94,20 +89,21 @@ class SeaState:
 
     @property
     def band(self) -> tuple[float, float]:
-        """Frequencies the realisations cover [rad/s] (those of :class:`shiproll.IrregularSea`)."""
-        return BAND[0] * self.omega_p, BAND[1] * self.omega_p
+        """Frequencies the realisations cover [rad/s] (:data:`shiproll.waves.BAND` times the peak frequency)."""
+        return band(self.tp)
 
     def density(self, omega) -> np.ndarray:
         """One-sided wave spectral density ``S(omega)`` [m^2 s/rad]."""
-        w = np.asarray(omega, dtype=float)
-        return _jonswap(w, self.hs, self.tp, self.gamma)
+        return jonswap(np.asarray(omega, dtype=float), self.hs, self.tp, self.gamma)
 
-    def components(self, n: int, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def components(self, n: int, seed: int, edges=None) -> WaveComponents:
         """``(amplitude [m], omega [rad/s], phase [rad])`` of ``n`` wave components for one seed.
 
-        Drawn by :class:`shiproll.IrregularSea` (frequencies jittered in equal bins of :attr:`band`,
-        ``a = sqrt(2 S dw)``, uniform phases); the wave elevation is ``sum a cos(omega t + phase)``.
+        Drawn by :func:`shiproll.waves.draw_components` (frequencies jittered in equal bins of :attr:`band`,
+        ``a = sqrt(2 S dw)``, uniform phases; the same as :class:`shiproll.IrregularSea`'s); the wave
+        elevation is ``sum a cos(omega t + phase)``. With ``edges`` [rad/s], one component in each of those
+        bins instead (:func:`shiproll.waves.draw_in_bins`).
         """
-        comps = IrregularSea(self.hs, self.tp, self.spectrum, max(self.gamma, 1.0), int(n), int(seed)).components()
-        return (np.array([c.amplitude for c in comps]), np.array([c.omega for c in comps]),
-                np.array([c.phase for c in comps]))
+        if edges is not None:
+            return draw_in_bins(self.density, edges, int(seed))
+        return draw_components(self.hs, self.tp, int(n), int(seed), self.spectrum, self.gamma)

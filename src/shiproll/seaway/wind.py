@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import finite_float, nonnegative_float, positive_float
+from ..waves import converged_bins, draw_in_bins
 
 RHO_AIR = 1.222  # kg/m^3
 DAVENPORT_LENGTH = 1200.0  # m
@@ -62,8 +63,12 @@ class Wind:
         Add the Davenport gusts (False: steady wind only).
     kappa : float
         Surface drag coefficient of the Davenport spectrum [1].
-    n_components : int
-        Gust components, log-spaced bins over ``GUST_BAND`` with jittered frequencies and random phases.
+    n_components : int, optional
+        Gust components: that many log-spaced bins over ``GUST_BAND``, jittered frequencies, random phases.
+        None (default): chosen for the roll model they excite (:func:`shiproll.waves.converged_bins`): bins
+        holding equal shares of half the band (in ``log omega``) and half the linear roll response, as many
+        as make the roll hold ``shiproll.waves.EFFECTIVE_COMPONENTS`` effective components, so its
+        statistics are those of a Gaussian process.
     rho_air : float
         Air density [kg/m^3].
 
@@ -80,7 +85,7 @@ class Wind:
     drag_coefficient: float = 1.0
     gusts: bool = True
     kappa: float = 0.003
-    n_components: int = 64
+    n_components: int | None = None
     rho_air: float = RHO_AIR
 
     def __post_init__(self):
@@ -96,7 +101,7 @@ class Wind:
         object.__setattr__(self, "drag_coefficient", positive_float("drag_coefficient", self.drag_coefficient))
         object.__setattr__(self, "kappa", positive_float("kappa", self.kappa))
         object.__setattr__(self, "rho_air", positive_float("rho_air", self.rho_air))
-        if int(self.n_components) < 1:
+        if self.n_components is not None and int(self.n_components) < 1:
             raise ValueError(f"n_components must be at least 1, got {self.n_components}")
 
     @property
@@ -112,10 +117,26 @@ class Wind:
         """Spectral density of the gust moment ``(rho C_m A Z U)^2 S_u`` [(N m)^2 s/rad]."""
         return (self._gain * self.speed) ** 2 * davenport(omega, self.speed, self.kappa)
 
-    def gust_components(self, seed) -> np.ndarray:
-        """Rows ``(moment amplitude [N m], omega [rad/s], phase [rad])`` of the gust moment for one seed."""
+    def gust_bins(self, model) -> tuple[np.ndarray, float]:
+        """Bin edges [rad/s] of the default gust components for ``model`` (a RollModel), and the effective
+        number of components its linear roll response holds (:func:`shiproll.waves.converged_bins`)."""
+        return converged_bins(*GUST_BAND, self.gust_moment_density, model.omega_n, model.zeta, log=True)
+
+    def gust_components(self, seed, model=None, edges=None) -> np.ndarray:
+        """Rows ``(moment amplitude [N m], omega [rad/s], phase [rad])`` of the gust moment for one seed.
+
+        With ``n_components`` given, that many log-spaced bins; otherwise the bins of :meth:`gust_bins` for
+        ``model`` (or the ``edges`` [rad/s] given).
+        """
         if not self.gusts or self.speed == 0.0:
             return np.zeros((0, 3))
+        if self.n_components is None:
+            if edges is None:
+                if model is None:
+                    raise ValueError("the default gust components are chosen for the roll model they excite: pass "
+                                     "model= (a RollModel), or give the wind n_components=")
+                edges = self.gust_bins(model)[0]
+            return np.column_stack(draw_in_bins(self.gust_moment_density, edges, seed))
         rng = np.random.default_rng(seed)
         n = int(self.n_components)
         edges = np.geomspace(*GUST_BAND, n + 1)

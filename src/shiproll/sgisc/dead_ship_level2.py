@@ -26,7 +26,7 @@ from .guideline import not_found
 from .parametric_level2 import natural_frequency
 from .result import NOT_VULNERABLE, VULNERABLE, CriterionResult, against_standard
 
-G = 9.81
+from ..constants import G
 SEARCHED = "MSC.1/Circ.1627 and MSC.1/Circ.1652 (the guideline)"
 
 

@@ -23,7 +23,7 @@ import numpy as np
 from .._validation import count, nonnegative_float, positive_float
 from ..parametric import mathieu_chart, wave_frequency
 
-G = 9.81
+from ..constants import G
 MIN_RATIO = 0.25
 HEADINGS = (0.0, math.pi)  # following, head seas
 

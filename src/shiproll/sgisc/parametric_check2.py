@@ -36,7 +36,7 @@ from .parametric_level1 import KNOT, crest_positions
 from .result import UNDETERMINED, CriterionResult, against_standard
 from .wave_cases import WaveCases
 
-G = 9.81
+from ..constants import G
 
 
 def encounter(omega, speed, heading, g=G):

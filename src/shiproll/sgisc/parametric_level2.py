@@ -28,7 +28,7 @@ from .parametric_level1 import KNOT, crest_positions
 from .result import VULNERABLE, CriterionResult, against_standard
 from .wave_cases import WaveCases
 
-G = 9.81
+from ..constants import G
 
 
 def natural_frequency(gm_calm, *, omega_n=None, kxx=None, g=G):

@@ -31,7 +31,7 @@ from .._validation import finite_float, positive_float
 from .guideline import not_found
 from .result import NOT_VULNERABLE, VULNERABLE, CriterionResult
 
-G = 9.81
+from ..constants import G
 WIND_PRESSURE = 504.0  # Pa, A.749(18) 3.2.2.2
 GUST_FACTOR = 1.5  # lw2 = 1.5 lw1
 THETA2_CAP = math.radians(50.0)

@@ -16,6 +16,7 @@ from .lift import lift_damping
 from .sections import Sections, as_sections
 from .wave import wave_speed_factor
 from .wave_strip import strip_wave_damping
+from ...constants import G
 
 COMPONENTS = ("friction", "eddy", "lift", "wave", "bilge_keel")
 LONG_NAMES = {
@@ -80,7 +81,7 @@ def damping_dataset(components: dict, phi_a, omega, *, factor, attrs) -> xr.Data
 
 
 def ikeda(hull, omega, phi_a, *, kg, speed=0.0, bilge_keels=None, wave_damping=None, rho=1025.0, nu=1.14e-6,
-          g=9.81, eddy_variant: EddyVariant = IKEDA_1978, wave_estimate="strip") -> xr.Dataset:
+          g=G, eddy_variant: EddyVariant = IKEDA_1978, wave_estimate="strip") -> xr.Dataset:
     """Equivalent linear roll damping of a hull by Ikeda's component method.
 
     ``B44 = B_F + B_E + B_L + B_W + B_BK`` at the roll frequency ``omega`` for each amplitude ``phi_a``, about
@@ -171,7 +172,7 @@ def ikeda(hull, omega, phi_a, *, kg, speed=0.0, bilge_keels=None, wave_damping=N
 
 
 def ikeda_simplified(omega, phi_a, *, length, beam, draught, block_coefficient, midship_coefficient, kg,
-                     speed=0.0, bilge_keels=None, rho=1025.0, nu=1.14e-6, g=9.81) -> xr.Dataset:
+                     speed=0.0, bilge_keels=None, rho=1025.0, nu=1.14e-6, g=G) -> xr.Dataset:
     """Roll damping by the simplified method of Kawahara, Maekawa & Ikeda (2009).
 
     Parameters are the main particulars (Lpp, beam, draught [m], ``C_b``, ``C_m``, KG [m]); ``bilge_keels``

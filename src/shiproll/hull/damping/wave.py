@@ -13,9 +13,10 @@ paper's curves do; transcriptions with ``(A1 + 1)`` do not return 1 at ``U = 0``
 from __future__ import annotations
 
 import math
+from ...constants import G
 
 
-def wave_speed_factor(omega, speed, draught, g=9.81) -> float:
+def wave_speed_factor(omega, speed, draught, g=G) -> float:
     """``B_W(U) / B_W(0)`` of Ikeda, Himeno & Tanaka (1978)."""
     if speed == 0.0:
         return 1.0

@@ -26,6 +26,7 @@ import numpy as np
 from scipy.special import exp1
 
 from .sections import Sections, bilge_radius, section_contour
+from ...constants import G
 
 _GAUSS_T, _GAUSS_W = np.polynomial.legendre.leggauss(6)
 
@@ -50,7 +51,7 @@ def _green_parts(px, pz, qx, qz, k):
     return g, gx, gz
 
 
-def radiation_2d(x, z, omega, mode, *, rho=1025.0, g=9.81):
+def radiation_2d(x, z, omega, mode, *, rho=1025.0, g=G):
     """2D radiation damping of a contour (points from one waterline to the other) for a normal velocity mode.
 
     ``mode(xm, zm, nx, nz)`` gives the normal velocity per unit velocity amplitude at panel midpoints.
@@ -98,7 +99,7 @@ def roll_mode(z_g):
     return lambda xm, zm, nx, nz: xm * nz - (zm - z_g) * nx
 
 
-def strip_wave_damping(sections: Sections, omega, *, og, rho=1025.0, g=9.81, n=32, return_sections=False):
+def strip_wave_damping(sections: Sections, omega, *, og, rho=1025.0, g=G, n=32, return_sections=False):
     """Zero-speed wave roll damping ``B44_W`` [N m s] about G by strip theory over the sections.
 
     ``og`` is the depth of G below the waterline [m]; ``n`` panels per side of each section (32 panels
