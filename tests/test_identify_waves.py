@@ -36,7 +36,7 @@ def test_excitation_is_the_slope_model_of_the_components(fit):
     exc = fit.excitation(alpha0=0.8, omega_n=4.2)
     assert isinstance(exc, sr.WaveExcitation) and exc.alpha0 == 0.8 and exc.omega_n == 4.2
     t = np.linspace(0.0, 5.0, 11)
-    expected = 0.8 * 4.2**2 / (2 * 9.80665) * sum(c.amplitude * c.omega**2 * np.cos(c.omega * t + c.phase)
+    expected = 0.8 * 4.2**2 / (2 * sr.constants.G) * sum(c.amplitude * c.omega**2 * np.cos(c.omega * t + c.phase)
                                                    for c in fit.components)
     np.testing.assert_allclose(exc(t), expected, rtol=1e-10, atol=1e-12)
     assert fit.units["omega_1"] == "rad/s" and fit.units["amplitude_2"] == "m" and fit.units["phase_1"] == "rad"

@@ -134,7 +134,8 @@ def test_cli_demo_and_tank(tmp_path):
     assert result.exit_code == 0, result.output
     assert len(list((tmp_path / "demo").glob("*/result.nc"))) == 5
     result = runner.invoke(app, ["tank", "--length", "10", "--depth", "1", "--modes", "2"])
-    assert result.exit_code == 0 and "1.8524" in result.output
+    k = 2 * 2 * math.pi / 10.0  # mode 2: omega^2 = k g tanh(k H), with the package's g
+    assert result.exit_code == 0 and f"{math.sqrt(k * sr.constants.G * math.tanh(k)):.4f}" in result.output
     assert "[rad/s]" in runner.invoke(app, ["tank", "--help"]).output
 
 

@@ -102,7 +102,7 @@ def test_physical_reading_of_the_fit(calibration):
     ph = fit.physical
     moment = ph["incident_moment"][0]
     # hand computation: alpha0 omega_n^2 h Omega^2 / (2 g)
-    assert moment == pytest.approx(fit.params["alpha0"] * 4.2**2 * 0.16 * 4.8**2 / (2 * 9.80665), rel=1e-12)
+    assert moment == pytest.approx(fit.params["alpha0"] * 4.2**2 * 0.16 * 4.8**2 / (2 * sr.constants.G), rel=1e-12)
     assert ph["steepness"][0] > ph["breaking_steepness"][0]
     assert ph["alpha0_at_breaking"][0] > 1.0
 
