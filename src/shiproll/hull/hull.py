@@ -11,6 +11,7 @@ from .._validation import heel_angles, positive_float
 from . import hydrostatics as hs
 from .mesh import checked_surface, read
 from .sections import Sections, loft, read_table
+from ..constants import G
 
 def _warn_radii(st, name):
     """Warn where a table's bilge radius does not give its station's area (the loft keeps the area)."""
@@ -326,7 +327,7 @@ class Hull:
             return self.draught
         return self._check_draught(draught)
 
-    def hydrostatics(self, *, draught=None, displacement=None, kg=None, rho=1025.0, g=9.81):
+    def hydrostatics(self, *, draught=None, displacement=None, kg=None, rho=1025.0, g=G):
         """Upright hydrostatics at a draught or a displacement (SPEC 13).
 
         Parameters
