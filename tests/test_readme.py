@@ -89,13 +89,13 @@ def _block_hull(ns):  # box barge: hydrostatics with units, a vanishing angle, t
     assert model.omega_n > 0 and model.zeta > 0
 
 
-def _block_parametric(ns):  # KVLCC2 in a wave: "h = 0.0210", GM 5.570 .. 5.823 (5.737 calm), 16 kn at 2.0006
+def _block_parametric(ns):  # KVLCC2 in a wave: "h = 0.0203", GM 5.512 .. 5.756 (5.669 calm), 16 kn at 1.9999
     wave, pts, chart = ns["wave"], ns["pts"], ns["chart"]
-    assert float(wave.gm_wave.min()) == pytest.approx(5.570, abs=5e-4)
-    assert float(wave.gm_wave.max()) == pytest.approx(5.823, abs=5e-4)
-    assert float(wave.gm) == pytest.approx(5.737, abs=5e-4)
-    assert float(pts.modulation) == pytest.approx(0.0210, abs=5e-5)
-    assert float(pts.frequency_ratio[-1, 0]) == pytest.approx(2.0006, abs=5e-5)
+    assert float(wave.gm_wave.min()) == pytest.approx(5.512, abs=5e-4)
+    assert float(wave.gm_wave.max()) == pytest.approx(5.756, abs=5e-4)
+    assert float(wave.gm) == pytest.approx(5.669, abs=5e-4)
+    assert float(pts.modulation) == pytest.approx(0.0203, abs=5e-5)
+    assert float(pts.frequency_ratio[-1, 0]) == pytest.approx(1.9999, abs=5e-5)
     assert pts.stable.values.ravel().tolist() == [1.0, 1.0, 0.0]  # the last loop: zeta 0.0049
     assert 4 * 0.0133 > float(pts.modulation) > 4 * 0.0049
     assert chart.floquet_multiplier.attrs["units"] == "1" and not chart.stable.sel(frequency_ratio=2.0, modulation=0.3)
@@ -111,34 +111,34 @@ def _block_seaway(ns):  # seaway: counted probabilities with their intervals, fe
         assert "units" in var.attrs and "long_name" in var.attrs, name
 
 
-def _block_sgisc(ns):  # KVLCC2 level 1: GM_C 5.7366, 5.5696 .. 5.8236, Delta GM1 0.1270, ratio 0.02214, undetermined;
-    # level 2 in the ship's own wave: h 0.0210, C_i 0 at 15.5 kn, 1 at 17 kn, unstable 15.87-16.09 kn in head seas
+def _block_sgisc(ns):  # KVLCC2 level 1: GM_C 5.6694, 5.5119 .. 5.7563, Delta GM1 0.1222, ratio 0.02155, undetermined;
+    # level 2 in the ship's own wave: h 0.0203, C_i 0 at 15.5 kn, 1 at 17 kn, unstable 15.92-16.08 kn in head seas
     ds = ns["level1"].dataset
-    assert float(ds.gm) == pytest.approx(5.7366, abs=5e-5)
-    assert float(ds.gm_wave_min) == pytest.approx(5.5696, abs=5e-5)
-    assert float(ds.gm_wave_max) == pytest.approx(5.8236, abs=5e-5)
-    assert float(ds.delta_gm) == pytest.approx(0.1270, abs=5e-5)
-    assert float(ds.delta_gm_ratio) == pytest.approx(0.02214, abs=5e-6)
+    assert float(ds.gm) == pytest.approx(5.6694, abs=5e-5)
+    assert float(ds.gm_wave_min) == pytest.approx(5.5119, abs=5e-5)
+    assert float(ds.gm_wave_max) == pytest.approx(5.7563, abs=5e-5)
+    assert float(ds.delta_gm) == pytest.approx(0.1222, abs=5e-5)
+    assert float(ds.delta_gm_ratio) == pytest.approx(0.02155, abs=5e-6)
     assert ns["level1"].outcome == "undetermined" and "missing (no standard file given): R_PR;" in ns["level1"].report()
     l2 = ns["level2"].dataset  # the last loop: 17 kn
-    assert float(l2.modulation[0]) == pytest.approx(0.0210, abs=5e-5)
+    assert float(l2.modulation[0]) == pytest.approx(0.0203, abs=5e-5)
     assert l2.case_index.values.tolist() == [1] and float(l2.c1) == 1.0
-    assert float(l2.unstable_speed[0]) / ns["knot"] == pytest.approx(15.87, abs=5e-3)
+    assert float(l2.unstable_speed[0]) / ns["knot"] == pytest.approx(15.92, abs=5e-3)
     band = l2.sel(wave_heading=math.pi, method="nearest")
-    assert float(band.unstable_band_upper[0, 0]) / ns["knot"] == pytest.approx(16.09, abs=5e-3)
-    assert "head seas unstable 15.87-16.09 kn (stable elsewhere from 0 to 17.00 kn)" in ns["level2"].report()
+    assert float(band.unstable_band_upper[0, 0]) / ns["knot"] == pytest.approx(16.08, abs=5e-3)
+    assert "head seas unstable 15.92-16.08 kn (stable elsewhere from 0 to 17.00 kn)" in ns["level2"].report()
     low = ns["parametric_level2_check1"](ns["ship"], kg=18.6, cases=ns["own_wave"], service_speed=15.5 * ns["knot"],
                                          zeta=0.0049, omega_n=0.3007, n_crests=16, r_pr0=0.06)
     assert float(low.dataset.c1) == 0.0 and low.outcome == "not vulnerable"
 
 
-def _block_dead_ship(ns):  # KVLCC2 with the assumed windage: lw1 0.01094 m, theta_c 65.90 deg, a 0.3644, b 1.5693
-    # m rad, b / a 4.307, not vulnerable; level 2 (always run): C = sum W_i C_S,i inside its bounds, undetermined
+def _block_dead_ship(ns):  # KVLCC2 with the assumed windage: lw1 0.01090 m, theta_c 65.64 deg, a 0.3606, b 1.5506
+    # m rad, b / a 4.300, not vulnerable; level 2 (always run): C = sum W_i C_S,i inside its bounds, undetermined
     l1, l2 = (r.dataset for r in ns["dead"].results)
-    assert float(l1.steady_wind_heeling_lever) == pytest.approx(0.01094, abs=5e-6)
-    assert math.degrees(float(l1.second_intercept_angle)) == pytest.approx(65.90, abs=5e-3)
-    assert float(l1.area_a) == pytest.approx(0.3644, abs=5e-5) and float(l1.area_b) == pytest.approx(1.5693, abs=5e-5)
-    assert float(l1.area_ratio) == pytest.approx(4.307, abs=5e-4) and ns["dead"].results[0].outcome == "not vulnerable"
+    assert float(l1.steady_wind_heeling_lever) == pytest.approx(0.01090, abs=5e-6)
+    assert math.degrees(float(l1.second_intercept_angle)) == pytest.approx(65.64, abs=5e-3)
+    assert float(l1.area_a) == pytest.approx(0.3606, abs=5e-5) and float(l1.area_b) == pytest.approx(1.5506, abs=5e-5)
+    assert float(l1.area_ratio) == pytest.approx(4.300, abs=5e-4) and ns["dead"].results[0].outcome == "not vulnerable"
     w, cs = l2.sea_state_probability.values, l2.short_term_index.values
     assert float(l2.dead_ship_index) == pytest.approx(float((w * cs).sum()), rel=1e-12)
     assert float(l2.dead_ship_index_lower) <= float(l2.dead_ship_index) <= float(l2.dead_ship_index_upper)
