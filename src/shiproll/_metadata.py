@@ -206,6 +206,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "exceedance_angle": ("roll angle whose exceedance |roll| >= angle is counted", "rad"),
     "capsize_time_exposure": ("time of capsize from the start of the exposure (NaN: none)", "s"),
     "warmup_capsized": ("capsized during the warm-up, left out of the statistics, 1 yes 0 no", "1"),
+    "roll_variance": ("variance of the roll angle over the exposure (NaN for a capsized realisation)", "rad^2"),
     "peak_roll_angle": ("largest |roll angle| sampled during the exposure", "rad"),
     "first_passage_time": ("first time |roll angle| reaches the angle, from the start of the exposure (NaN: not within it)", "s"),
     "upcrossing_count": ("up-crossings of +angle by the roll angle during the exposure", "1"),

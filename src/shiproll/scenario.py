@@ -35,6 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from .barrier import Barrier, ExponentialRestitution, RandomRestitution, TabulatedRestitution
 from .excitation import ConstantMoment, HarmonicMoment, IrregularSea, WaveComponent, WaveExcitation
 from .model import GZCurve, RollModel
+from .waves import HullMomentTable, ModelWithWaveMoment, TankSlope
 
 
 class ScenarioError(ValueError):
@@ -76,6 +77,33 @@ class GZTableSpec(_Spec):
     scale: float = Field(gt=0, description="displacement * g / inertia [1/(m s^2)]")
 
 
+class WaveMomentSpec(_Spec):
+    """The hull's roll excitation moment per unit wave amplitude, F4 about G, against frequency and heading."""
+
+    total_inertia: float = Field(gt=0, description="I_total of the roll model [kg m^2]")
+    omega: list[float] = Field(min_length=2, description="wave frequencies [rad/s], increasing")
+    heading_deg: list[float] = Field([90.0], min_length=1, description="wave headings [deg], 90: beam seas from "
+                                     "starboard to port")
+    f4_real: list[list[float]] = Field(description="Re F4 [N m/m], one row per heading (Capytaine's exp(-i omega t): "
+                                       "the moment Re(F4 a exp(-i omega t)) in the wave a cos(omega t) at G)")
+    f4_imag: list[list[float]] = Field(description="Im F4 [N m/m], one row per heading")
+
+    @model_validator(mode="after")
+    def _shape(self):
+        n, m = len(self.omega), len(self.heading_deg)
+        for name in ("f4_real", "f4_imag"):
+            rows = getattr(self, name)
+            if len(rows) != m or any(len(r) != n for r in rows):
+                raise ValueError(f"{name} needs {m} row(s) (one per heading) of {n} values (one per frequency)")
+        if any(b <= a for a, b in zip(self.omega, self.omega[1:])) or self.omega[0] <= 0:
+            raise ValueError("omega must be positive and increase strictly")
+        return self
+
+    def build(self) -> HullMomentTable:
+        f4 = np.asarray(self.f4_real) + 1j * np.asarray(self.f4_imag)
+        return HullMomentTable(self.omega, np.radians(self.heading_deg), f4, self.total_inertia)
+
+
 class ModelSpec(_Spec):
     omega_n: float = Field(gt=0, description="natural frequency [rad/s]")
     zeta: float = Field(0.0, ge=0, description="linear damping ratio [1]")
@@ -86,6 +114,7 @@ class ModelSpec(_Spec):
     capsize_angle_deg: float | None = Field(None, gt=0, lt=180, description="[deg]")
     restoring: dict[int, float] | None = Field(None, description="{power: coefficient} beyond omega_n^2 phi")
     gz_table: GZTableSpec | None = None
+    wave_moment: WaveMomentSpec | None = None
 
     @model_validator(mode="after")
     def _restoring_kind(self):
@@ -103,6 +132,12 @@ class ModelSpec(_Spec):
             g = self.gz_table
             return RollModel(self.omega_n, restoring=GZCurve(np.radians(g.angle_deg), g.gz, g.scale), **damping)
         return RollModel(self.omega_n, restoring=self.restoring, **damping)
+
+    def ship(self):
+        """The roll model, with its hull's wave moment where the scenario carries one
+        (:class:`~shiproll.waves.ModelWithWaveMoment`)."""
+        model = self.build()
+        return model if self.wave_moment is None else ModelWithWaveMoment(model, self.wave_moment.build())
 
 
 class HarmonicSpec(_Spec):
@@ -138,13 +173,29 @@ class WaveComponentSpec(_Spec):
         return WaveComponent(self.amplitude, omega, _angle(self.__dict__, "phase", 0.0))
 
 
+def _hull_moment(part, table):
+    """The hull's wave moment at the part's heading, or None (the tank's slope formula)."""
+    if table is None:
+        if part.heading_deg is not None:
+            raise ValueError("heading_deg selects a row of the hull's wave moment, which this model has none of "
+                             "(model.wave_moment); leave heading_deg out")
+        return None
+    if part.alpha0 is not None or getattr(part, "omega_n", None) is not None:
+        raise ValueError("alpha0 and omega_n belong to the tank's wave-slope formula; this model carries its hull's "
+                         "F4 (model.wave_moment), which makes the moment: leave them out")
+    return table.at(math.radians(90.0 if part.heading_deg is None else part.heading_deg))
+
+
 class WavesSpec(_Spec):
-    alpha0: float = Field(1.0, description="effective wave-slope coefficient [1]")
+    alpha0: float | None = Field(None, description="effective wave-slope coefficient [1] (default 1)")
     omega_n: float | None = Field(None, gt=0, description="[rad/s]; default: the model's")
+    heading_deg: float | None = Field(None, description="wave heading [deg] of the hull's wave moment (default 90)")
     components: list[WaveComponentSpec] = Field(min_length=1)
 
-    def build(self):
-        return WaveExcitation([c.build() for c in self.components], self.alpha0, self.omega_n)
+    def build(self, table=None):
+        moment = _hull_moment(self, table)
+        return WaveExcitation([c.build() for c in self.components], 1.0 if self.alpha0 is None else self.alpha0,
+                              self.omega_n, moment=moment)
 
 
 class IrregularSpec(_Spec):
@@ -154,10 +205,13 @@ class IrregularSpec(_Spec):
     gamma: float = Field(3.3, ge=1)
     n_components: int = Field(200, ge=1)
     seed: int = Field(0, ge=0)
-    alpha0: float = 1.0
+    alpha0: float | None = Field(None, description="effective wave-slope coefficient [1] (default 1)")
+    heading_deg: float | None = Field(None, description="wave heading [deg] of the hull's wave moment (default 90)")
 
-    def build(self):
-        return IrregularSea(self.hs, self.tp, self.spectrum, self.gamma, self.n_components, self.seed, self.alpha0)
+    def build(self, table=None):
+        moment = _hull_moment(self, table)
+        return IrregularSea(self.hs, self.tp, self.spectrum, self.gamma, self.n_components, self.seed,
+                            1.0 if self.alpha0 is None else self.alpha0, moment=moment)
 
 
 class ExcitationSpec(_Spec):
@@ -166,11 +220,12 @@ class ExcitationSpec(_Spec):
     waves: WavesSpec | None = None
     irregular: IrregularSpec | None = None
 
-    def build(self):
+    def build(self, table=None):
+        """The excitation; ``table`` the model's :class:`~shiproll.waves.HullMomentTable` (or None)."""
         terms = [h.build() for h in self.harmonic]
         for part in (self.waves, self.irregular):
             if part is not None:
-                terms.append(part.build())
+                terms.append(part.build(table))
         if self.constant is not None:
             terms.append(ConstantMoment(self.constant))
         if not terms:
@@ -282,9 +337,19 @@ class Scenario(_Spec):
             raise ScenarioError(_explain(exc, source)) from None
 
     def build(self):
-        """``(model, excitation, barrier, simulate kwargs)``."""
-        return self.model.build(), self.excitation.build(), (self.barrier.build() if self.barrier else None), \
+        """``(model, excitation, barrier, simulate kwargs)``; waves act through the model's wave moment where
+        it carries one (``[model.wave_moment]``), otherwise through the tank's wave-slope formula."""
+        table = None if self.model.wave_moment is None else self.model.wave_moment.build()
+        return self.model.build(), self.excitation.build(table), (self.barrier.build() if self.barrier else None), \
             self.simulation.kwargs()
+
+    def wave_moment_note(self) -> str | None:
+        """One line saying which wave moment the scenario's waves use (None where it has no waves)."""
+        parts = [p for p in (self.excitation.waves, self.excitation.irregular) if p is not None]
+        if not parts:
+            return None
+        return wave_moment_line(self.model.wave_moment is not None,
+                                TankSlope.name + f" (alpha0 = {parts[0].alpha0 if parts[0].alpha0 is not None else 1.0:g})")
 
     def run(self):
         """Simulate the scenario; returns a :class:`~shiproll.SimulationResult`."""
@@ -338,6 +403,75 @@ def _explain(exc: ValidationError, source: str) -> str:
             hint = err["msg"].removeprefix("Value error, ")
         lines.append(f"{source}: {path}: {hint}")
     return "\n".join(dict.fromkeys(lines))
+
+
+def wave_moment_line(has_f4: bool, otherwise: str) -> str:
+    """The one line a command prints about the wave moment it uses."""
+    if has_f4:
+        return "wave moment: the hull's F4 / I_total, from the scenario's [model.wave_moment] table"
+    return f"wave moment: {otherwise}; the model carries no hull F4 ([model.wave_moment])"
+
+
+def _floats(values) -> str:
+    return "[" + ", ".join(repr(float(v)) for v in values) + "]"
+
+
+def roll_model_scenario(result, *, name, wave_moment=None, wave_amplitude=0.0, initial_angle_deg=10.0,
+                        periods=20.0) -> str:
+    """The scenario file (this module's format) of a hull's roll model, with its wave moment.
+
+    Parameters
+    ----------
+    result : shiproll.hull.rollmodel.HullRollModel
+        The roll model (``model`` with a GZ restoring, ``gm``, ``total_inertia``).
+    name : str
+    wave_moment : shiproll.waves.HullMomentTable, optional
+        The hull's F4 against frequency and heading, written as ``[model.wave_moment]``.
+    wave_amplitude : float
+        A regular beam wave [m] at the natural frequency as the excitation (through the wave moment when
+        given, else its moment ``amplitude |F4| / I_total`` as a harmonic); 0: a roll decay from
+        ``initial_angle_deg``.
+    periods : float
+        Natural periods simulated.
+
+    Returns
+    -------
+    str
+        TOML text that :meth:`Scenario.load` reads back.
+    """
+    m = result.model
+    curve = m.restoring
+    lines = [
+        f"name = {name!r}".replace("'", '"'),
+        f'description = "roll model from shiproll hull: GM {result.gm:.5g} m, I_total {result.total_inertia:.6g} kg m^2"',
+        "", "[model]", f"omega_n = {m.omega_n!r}", f"zeta = {m.zeta!r}", f"quadratic_damping = {m.quadratic_damping!r}",
+        "", "[model.gz_table]",
+        "angle_deg = [" + ", ".join(f"{a:.6g}" for a in np.degrees(curve.angle)) + "]",
+        "gz = " + _floats(curve.gz.tolist()), f"scale = {curve.scale!r}", "",
+    ]
+    if wave_moment is not None:
+        f4 = np.atleast_2d(wave_moment.f4)
+        lines += ["# the hull's roll excitation moment F4 about G per metre of wave amplitude [N m/m], Capytaine's",
+                  "# convention: the moment is Re(F4 a exp(-i omega t)) in the wave a cos(omega t) at G",
+                  "[model.wave_moment]", f"total_inertia = {float(wave_moment.total_inertia)!r}   # kg m^2",
+                  f"omega = {_floats(wave_moment.omega)}   # rad/s",
+                  f"heading_deg = {_floats(np.degrees(wave_moment.heading))}   # deg",
+                  "f4_real = [" + ", ".join(_floats(r.real) for r in f4) + "]   # N m/m",
+                  "f4_imag = [" + ", ".join(_floats(r.imag) for r in f4) + "]   # N m/m", ""]
+    init = initial_angle_deg
+    if wave_amplitude > 0:
+        init = 0.0
+        if wave_moment is not None:
+            lines += ["[[excitation.waves.components]]   # a regular beam wave at the natural frequency",
+                      f"amplitude = {float(wave_amplitude)!r}   # m", f"omega = {m.omega_n!r}   # rad/s", ""]
+        else:
+            xi = result.regular_wave(wave_amplitude, m.omega_n)
+            lines += ["[[excitation.harmonic]]", f"amplitude = {xi.amplitude!r}", f"omega = {xi.omega!r}",
+                      f"phase = {xi.phase!r}", ""]
+    t_end = periods * 2 * math.pi / m.omega_n
+    lines += ["[simulation]", f"t_end = {t_end:.6g}", f"initial_angle_deg = {init:g}",
+              f"output_step = {m.natural_period / 100:.6g}", ""]
+    return "\n".join(lines)
 
 
 def load_scenario(path) -> Scenario:

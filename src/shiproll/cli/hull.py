@@ -3,7 +3,9 @@
 Writes into the output folder: ``hydrostatics.csv``, ``gz.csv`` and ``gz.png``, ``radiation.nc`` and
 ``radiation.png`` (A44, B44, |F4| against frequency), ``damping.png`` (Ikeda's components against
 amplitude, stacked, when Ikeda's method is used) and ``roll_model.toml``, a scenario that
-``shiproll simulate`` takes as it is (a roll decay, or regular beam waves with ``--wave-amplitude``).
+``shiproll simulate`` takes as it is (a roll decay, or regular beam waves with ``--wave-amplitude``); it carries
+the hull's wave moment F4 against frequency and heading (``[model.wave_moment]``, written by
+:func:`shiproll.scenario.roll_model_scenario`), which ``simulate``, ``seaway`` and ``sgisc`` use.
 Registered on the main app by :func:`register`; self-contained.
 """
 
@@ -36,38 +38,6 @@ def load_hull(source: Path, *, units="m", depth=None, draught=None, lpp=None, n_
     if source.suffix.lower() in (".csv", ".txt"):
         return Hull.from_sections(source, depth=depth, lpp=lpp, n_girth=n_girth)
     return Hull.from_mesh(source, units=units, draught=draught, lpp=lpp)
-
-
-def scenario_toml(result, *, name, wave_amplitude=0.0, initial_angle_deg=10.0, periods=20.0) -> str:
-    """A scenario file of the roll model (SPEC 3; :mod:`shiproll.scenario` format)."""
-    m = result.model
-    curve = m.restoring
-    lines = [
-        f'name = "{name}"',
-        f'description = "roll model from shiproll hull: GM {result.gm:.5g} m, I_total {result.total_inertia:.6g} kg m^2"',
-        "",
-        "[model]",
-        f"omega_n = {m.omega_n!r}",
-        f"zeta = {m.zeta!r}",
-        f"quadratic_damping = {m.quadratic_damping!r}",
-        "",
-        "[model.gz_table]",
-        "angle_deg = [" + ", ".join(f"{a:.6g}" for a in np.degrees(curve.angle)) + "]",
-        "gz = [" + ", ".join(f"{g!r}" for g in curve.gz.tolist()) + "]",
-        f"scale = {curve.scale!r}",
-        "",
-    ]
-    if wave_amplitude > 0:
-        xi = result.regular_wave(wave_amplitude, m.omega_n)
-        lines += ["[[excitation.harmonic]]", f"amplitude = {xi.amplitude!r}", f"omega = {xi.omega!r}",
-                  f"phase = {xi.phase!r}", ""]
-        init = 0.0
-    else:
-        init = initial_angle_deg
-    t_end = periods * 2 * math.pi / m.omega_n
-    lines += ["[simulation]", f"t_end = {t_end:.6g}", f"initial_angle_deg = {init:g}",
-              f"output_step = {m.natural_period / 100:.6g}", ""]
-    return "\n".join(lines)
 
 
 def _plots(out: Path, result, bem, title):
@@ -132,6 +102,11 @@ def hull(
                              "Ikeda's 16 measured cylinders)"),
     n_omega: int = typer.Option(12, "--n-omega", help="frequencies of the A44/B44/F4 plots, 0.4 to 2 omega_n"),
     wave_amplitude: float = typer.Option(0.0, "--wave-amplitude", help="regular beam wave at omega_n in the scenario [m]; 0: a decay"),
+    wave_moment_band: str = typer.Option("0.2,5", "--wave-moment-band", help="LO,HI: frequencies of the scenario's F4 "
+                                         "table, in multiples of omega_n"),
+    wave_moment_n: int = typer.Option(40, "--wave-moment-n", help="frequencies of the scenario's F4 table"),
+    headings_deg: str = typer.Option("90", "--headings-deg", help="wave headings of the scenario's F4 table [deg], "
+                                     "comma-separated (90: beam seas from starboard)"),
     output: Path = typer.Option(Path("shiproll-hull"), "-o", "--output", help="output folder"),
 ):
     """From a hull and its loading condition to the roll model: hydrostatics, GZ, A44/B44/F4, damping, scenario TOML."""
@@ -163,6 +138,7 @@ def hull(
                 raise
         omegas = np.linspace(0.4, 2.0, max(int(n_omega), 2)) * r.omega_n
         bem = radiation(r.hull, omegas, kg=kg, draught=r.draught, rho=rho, progress=True)
+        table = _wave_moment_table(r, wave_moment_band, wave_moment_n, headings_deg)
     except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
         _fail(str(exc))
     output.mkdir(parents=True, exist_ok=True)
@@ -178,7 +154,9 @@ def hull(
 
     _to_file(bem, output / "radiation.nc")
     _plots(output, r, bem, h.name)
-    text = scenario_toml(r, name=f"{h.name}: roll model", wave_amplitude=wave_amplitude)
+    from ..scenario import roll_model_scenario
+
+    text = roll_model_scenario(r, name=f"{h.name}: roll model", wave_moment=table, wave_amplitude=wave_amplitude)
     (output / "roll_model.toml").write_text(text)
     table = Table(title=f"{h.name}: roll model ({r.hull.n_panels} mesh panels, {bem.attrs['panels']} wetted)")
     table.add_column("quantity")
@@ -195,6 +173,23 @@ def hull(
         table.add_row(escape(label), value)
     console.print(table)
     console.print(f"Results in [bold]{output}[/]; simulate with: shiproll simulate {output / 'roll_model.toml'}")
+
+
+def _wave_moment_table(r, band, n, headings):
+    """The hull's F4 over ``band`` (LO,HI in multiples of omega_n) at ``n`` frequencies and each heading [deg]."""
+    from ..waves import HullMomentTable
+
+    try:
+        lo, hi = (float(x) for x in band.split(","))
+        heads = [math.radians(float(x)) for x in headings.split(",")]
+    except ValueError:
+        raise ValueError(f"--wave-moment-band {band!r} needs LO,HI (multiples of omega_n, e.g. 0.2,5) and "
+                         f"--headings-deg {headings!r} numbers in degrees separated by commas") from None
+    if not 0.0 < lo < hi or int(n) < 2:
+        raise ValueError(f"--wave-moment-band {band} needs 0 < LO < HI and --wave-moment-n at least 2, got n = {n}")
+    grid = np.linspace(lo, hi, int(n)) * r.omega_n
+    f4 = np.array([r.excitation_moment(grid, h) for h in heads])
+    return HullMomentTable(grid, np.array(heads), f4, r.total_inertia)
 
 
 def register(app) -> None:

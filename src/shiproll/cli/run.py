@@ -78,6 +78,9 @@ def simulate(
                 _fail(f"--t-end {t_end:g} s must be later than the start of the run, t_start = "
                       f"{sc.simulation.t_start:g} s in {scenario.name}; give a later end time")
             sc = sc.model_copy(update={"simulation": sc.simulation.model_copy(update={"t_end": t_end})})
+        note = sc.wave_moment_note()
+        if note:
+            console.print(escape(note))
         label = f"simulating {escape(sc.name or scenario.name)} ..."
         with console.status(label if engine_cached() else f"{COMPILE_NOTE}; {label}"):
             started = time.perf_counter()

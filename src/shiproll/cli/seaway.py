@@ -41,7 +41,7 @@ def _model(path: Path):
     data = {"name": data.get("name", ""), "model": data["model"], "simulation": {"t_end": 1.0}}
     try:
         sc = Scenario.from_dict(data, source=str(path))
-        return sc.name or path.stem, sc.model.build()
+        return sc.name or path.stem, sc.model.ship()
     except (ScenarioError, ValueError, TypeError) as exc:
         fail(str(exc))
 
@@ -56,7 +56,8 @@ def seaway(
     hours: float = typer.Option(..., "--hours", help="exposure time per realisation [h]"),
     realisations: int = typer.Option(100, "--realisations", help="independent realisations (wave phases)"),
     seed: int = typer.Option(0, "--seed", help="seed of all realisations"),
-    alpha0: float = typer.Option(1.0, "--alpha0", help="effective wave-slope coefficient"),
+    alpha0: float = typer.Option(None, "--alpha0", help="effective wave-slope coefficient (default 1; for a model "
+                                 "without the hull's F4)"),
     wind_speed: float = typer.Option(None, "--wind-speed", help="mean beam wind speed [m/s]"),
     wind_area: float = typer.Option(None, "--wind-area", help="lateral windage area [m^2]"),
     wind_lever: float = typer.Option(None, "--wind-lever", help="wind heeling lever [m]"),
@@ -64,7 +65,10 @@ def seaway(
     gusts: bool = typer.Option(True, "--gusts/--no-gusts", help="Davenport gusts on the mean wind"),
     inertia: float = typer.Option(None, "--inertia", help="total roll inertia [kg m^2] (needed with wind)"),
     angles_deg: str = typer.Option(None, "--angles-deg", help=f"exceedance angles [deg]: {RANGE_HELP}"),
-    components: int = typer.Option(200, "--components", help="wave components per realisation"),
+    components: int = typer.Option(None, "--components", help="wave components per realisation (default: as many "
+                                   "as make the roll statistics converge)"),
+    gust_components: int = typer.Option(None, "--gust-components", help="gust components per realisation (default: "
+                                        "as many as make the roll statistics converge)"),
     level: float = typer.Option(0.95, "--level", help="confidence level of the intervals"),
     scatter: Path = typer.Option(None, "--scatter", help="scatter diagram CSV: header 'hs,TZ1,TZ2,...' (Tz in s), "
                                  "then rows 'HS,P1,P2,...' (Hs in m, probabilities summing to 1); instead of --hs"),
@@ -79,7 +83,15 @@ def seaway(
     """Realisations of a sea state (and beam wind): probability of capsize and of exceeding each angle."""
     from ..seaway import DeadShip, SeaState, Wind, exceedance, run
 
+    from ..scenario import wave_moment_line
+    from ..waves import ModelWithWaveMoment, TrueSlope
+
     name, model = _model(scenario)
+    has_f4 = isinstance(model, ModelWithWaveMoment)
+    if has_f4 and alpha0 is not None:
+        fail(f"{scenario} carries the hull's wave moment (F4); --alpha0 belongs to the effective wave slope: leave it out")
+    alpha0 = 1.0 if alpha0 is None else alpha0
+    console.print(escape(wave_moment_line(has_f4, f"{TrueSlope.name} (alpha0 = {alpha0:g})")))
     wind_given = any(v is not None for v in (wind_speed, wind_area, wind_lever))
     if (scatter is None) == (hs is None):
         fail("give one sea state (--hs with --tp or --tz) or a scatter diagram (--scatter FILE), not both or none")
@@ -96,7 +108,7 @@ def seaway(
             if wind_speed is None:
                 fail("--wind-area and --wind-lever need --wind-speed (the mean wind speed in m/s)")
             wind = Wind(speed=wind_speed, area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient,
-                        gusts=gusts)
+                        gusts=gusts, n_components=gust_components)
         case = DeadShip(model, sea, wind=wind, alpha0=alpha0, inertia=inertia)
         with console.status(f"{realisations} realisations of {hours:g} h ..."):
             ds = run(case, exposure=3600.0 * hours, realisations=realisations, seed=seed, angles=angles,

@@ -45,11 +45,22 @@ def compute_cell(spec, k) -> dict:
     return {n: ds[n].values for n in NAMES}
 
 
+def _wave_moment_digest(ship) -> str:
+    """A digest of the hull's F4 table a model carries ('' for none), so a store knows the wave moment."""
+    import hashlib
+
+    table = getattr(ship, "wave_moment", None)
+    if table is None or callable(table):
+        return ""
+    parts = (table.omega, table.heading, table.f4, np.array([table.total_inertia]))
+    return hashlib.sha256(b"".join(np.ascontiguousarray(x).tobytes() for x in parts)).hexdigest()[:16]
+
+
 def _config(spec):
     d = spec["diagram"]
     return {"hs": d.hs.tolist(), "tz": d.tz.tolist(), "probability": d.probability.tolist(), "spectrum": d.spectrum,
             "gamma": d.gamma, "ship": repr(getattr(spec["ship"], "model", spec["ship"])), "wind": repr(spec["wind"]),
-            "alpha0": spec["alpha0"], "inertia": spec["inertia"], "exposure": spec["exposure"],
+            "wave_moment": _wave_moment_digest(spec["ship"]), "alpha0": spec["alpha0"], "inertia": spec["inertia"], "exposure": spec["exposure"],
             "realisations": spec["realisations"], "seed": spec["seed"], "angles": np.asarray(spec["angles"]).tolist(),
             "capsize_angle": repr(spec["capsize_angle"]), "n_components": spec["n_components"],
             "run_options": repr(sorted(spec["run_options"].items()))}

@@ -84,11 +84,13 @@ def _reduce(ds, i0, dt, T, ang, ns, record) -> dict:
     phi_exp = phi[:, i0:]
     finite = np.isfinite(phi_exp)
     peak = np.where(finite.any(axis=1), np.abs(np.where(finite, phi_exp, 0.0)).max(axis=1), np.nan)
+    with np.errstate(all="ignore"):
+        var = np.where(np.isfinite(ct) | wcap, np.nan, np.nanvar(phi_exp[:, :ns - i0], axis=1))
     fpt, up, down = _crossings(phi, i0, ang, dt, ct)
     fpt = np.where(fpt <= T, fpt, np.nan)
     fpt[wcap] = np.nan
     peak[wcap] = np.nan
-    out = {"cap": np.isfinite(ct), "capt": ct, "wcap": wcap, "peak": peak, "fpt": fpt, "up": up, "down": down}
+    out = {"cap": np.isfinite(ct), "capt": ct, "wcap": wcap, "peak": peak, "var": var, "fpt": fpt, "up": up, "down": down}
     if record:
         out["rec"] = phi_exp[:, :ns - i0]
     return out
@@ -141,7 +143,7 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
     -------
     xarray.Dataset
         Over ``realisation`` (and ``angle``): ``capsized``, ``capsize_time`` (from the start of the
-        exposure), ``warmup_capsized``, ``peak_roll_angle``, ``first_passage_time``,
+        exposure), ``warmup_capsized``, ``peak_roll_angle``, ``roll_variance``, ``first_passage_time``,
         ``upcrossing_count`` (of ``+angle``), ``downcrossing_count`` (of ``-angle``); the case in attrs.
 
     Examples
@@ -205,6 +207,7 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
         "capsize_time": ("realisation", cat["capt"], attrs("capsize_time_exposure")),
         "warmup_capsized": ("realisation", cat["wcap"].astype(np.int8), attrs("warmup_capsized")),
         "peak_roll_angle": ("realisation", cat["peak"], attrs("peak_roll_angle")),
+        "roll_variance": ("realisation", cat["var"], attrs("roll_variance")),
         "first_passage_time": (("realisation", "angle"), cat["fpt"], attrs("first_passage_time")),
         "upcrossing_count": (("realisation", "angle"), cat["up"], attrs("upcrossing_count")),
         "downcrossing_count": (("realisation", "angle"), cat["down"], attrs("downcrossing_count")),
