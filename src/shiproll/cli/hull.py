@@ -1,7 +1,7 @@
 """``shiproll hull MESH_OR_TABLE``: from a hull and its loading condition to a roll model and its parts.
 
 Writes into the output folder: ``hydrostatics.csv``, ``gz.csv`` and ``gz.png``, ``radiation.nc`` and
-``radiation.png`` (A44, B44, |F4| against frequency), ``damping.png`` (Ikeda's components against
+``radiation.png`` (A44, B44, |F4| against frequency), with ``--raos`` ``raos.nc`` (coupled RAOs), ``damping.png`` (Ikeda's components against
 amplitude, stacked, when Ikeda's method is used) and ``roll_model.toml``, a scenario that
 ``shiproll simulate`` takes as it is (a roll decay, or regular beam waves with ``--wave-amplitude``).
 Registered on the main app by :func:`register`; self-contained.
@@ -132,6 +132,10 @@ def hull(
                              "Ikeda's 16 measured cylinders)"),
     n_omega: int = typer.Option(12, "--n-omega", help="frequencies of the A44/B44/F4 plots, 0.4 to 2 omega_n"),
     wave_amplitude: float = typer.Option(0.0, "--wave-amplitude", help="regular beam wave at omega_n in the scenario [m]; 0: a decay"),
+    raos: bool = typer.Option(False, "--raos", help="also the coupled sway-heave-roll RAOs (raos.nc; six dofs with "
+                              "--kyy and --kzz) at the plot frequencies and headings 0, 45, ..., 180 deg"),
+    kyy: float = typer.Option(None, "--kyy", help="dry pitch radius of gyration [m] (with --raos)"),
+    kzz: float = typer.Option(None, "--kzz", help="dry yaw radius of gyration [m] (with --raos)"),
     output: Path = typer.Option(Path("shiproll-hull"), "-o", "--output", help="output folder"),
 ):
     """From a hull and its loading condition to the roll model: hydrostatics, GZ, A44/B44/F4, damping, scenario TOML."""
@@ -163,6 +167,17 @@ def hull(
                 raise
         omegas = np.linspace(0.4, 2.0, max(int(n_omega), 2)) * r.omega_n
         bem = radiation(r.hull, omegas, kg=kg, draught=r.draught, rho=rho, progress=True)
+        motions = None
+        if raos:
+            from ..hull.seakeeping import BEAM_SEA_DOFS, DOFS
+            from ..hull.seakeeping import raos as coupled_raos
+
+            six = kyy is not None and kzz is not None
+            motions = coupled_raos(r.hull, omegas, kg=kg, kxx=kxx, kyy=kyy, kzz=kzz, draught=r.draught, rho=rho,
+                                   heading=np.radians([0.0, 45.0, 90.0, 135.0, 180.0]),
+                                   free=DOFS if six else BEAM_SEA_DOFS, bilge_keels=bk,
+                                   wave_amplitude=wave_amplitude if wave_amplitude > 0 else None,
+                                   damping="ikeda" if damping == "ikeda" else "none")
     except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
         _fail(str(exc))
     output.mkdir(parents=True, exist_ok=True)
@@ -178,9 +193,13 @@ def hull(
 
     _to_file(bem, output / "radiation.nc")
     _plots(output, r, bem, h.name)
+    if motions is not None:
+        _to_file(motions, output / "raos.nc")
     text = scenario_toml(r, name=f"{h.name}: roll model", wave_amplitude=wave_amplitude)
     (output / "roll_model.toml").write_text(text)
-    table = Table(title=f"{h.name}: roll model ({r.hull.n_panels} mesh panels, {bem.attrs['panels']} wetted)")
+    refined = f", refined from {bem.attrs['mesh_panels']}" if bem.attrs.get("refined") else ""
+    table = Table(title=f"{h.name}: roll model ({r.hull.n_panels} mesh panels, {bem.attrs['panels']} wetted in the "
+                        f"BEM{refined})")
     table.add_column("quantity")
     table.add_column("value", justify="right")
     rows = [("displacement [kg]", f"{r.displacement:.6g}"), ("draught [m]", f"{r.draught:.5g}"),
@@ -194,6 +213,11 @@ def hull(
     for label, value in rows:
         table.add_row(escape(label), value)
     console.print(table)
+    if motions is not None:
+        beam_sea = motions.sel(wave_heading=math.pi / 2, method="nearest")
+        i = int(beam_sea.rao_amplitude.sel(dof="roll").argmax())
+        console.print(f"coupled RAOs ({motions.attrs['free_dofs']} free) in raos.nc; beam-sea roll peak "
+                      f"{float(beam_sea.rao_amplitude.sel(dof='roll')[i]):.4g} rad/m at {float(motions.omega[i]):.4g} rad/s")
     console.print(f"Results in [bold]{output}[/]; simulate with: shiproll simulate {output / 'roll_model.toml'}")
 
 

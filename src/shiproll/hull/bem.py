@@ -20,7 +20,7 @@ import numpy as np
 from .._metadata import attrs
 from .._validation import finite_array, positive_float
 
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 
 
 def _capytaine():
@@ -48,41 +48,95 @@ def default_threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def body(hull, *, kg, draught=None, lid=True):
-    """The immersed Capytaine body of the hull with its roll dof about G, waterline at z = 0.
+def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=True, omega_max=None, water_depth=math.inf,
+         g=9.81):
+    """The immersed Capytaine body of the hull with rigid-body dofs about G, waterline at z = 0.
+
+    Parameters
+    ----------
+    hull : Hull
+    kg : float
+        Height of G above the keel [m]; rotations are about G = (LCB, 0, KG).
+    draught : float, optional
+        Draught [m]; default the hull's design draught.
+    lid : bool
+        A lid slightly below the waterplane against irregular frequencies.
+    dofs : sequence of str
+        Capytaine's names of the dofs kept: ``"Surge"``, ``"Sway"``, ``"Heave"``, ``"Roll"``, ``"Pitch"``, ``"Yaw"``.
+    refine : bool
+        Subdivide wetted panels larger than :func:`shiproll.hull.refine.target_radius` (against the shortest
+        wavelength at ``omega_max`` and the draught and beam); the hull itself is not changed.
+    omega_max : float, optional
+        Highest frequency to be solved [rad/s] (for the wavelength criterion).
+    water_depth : float
+        [m]; ``inf`` for deep water.
 
     Returns
     -------
-    (capytaine.FloatingBody, dict of the set-up: draught, G in hull axes, panel counts)
+    (capytaine.FloatingBody, dict of the set-up: draught, G in hull axes, panel counts before and after refinement)
+
+    Examples
+    --------
+    >>> from shiproll.hull import Hull
+    >>> b, info = body(Hull.box(10, 4, 3, draught=1.0), kg=1.0)  # doctest: +SKIP
     """
     cpt = _capytaine()
     T = hull._resolve_draught(draught, None, 1025.0)
     from . import hydrostatics as hs
+    from .refine import subdivide, target_radius
 
     up = hs.upright(hull.triangle_vertices, T)
     xg = float(up["centroid"][0])
-    mesh = hull.to_capytaine().translated((0.0, 0.0, -T)).immersed_part()
+
+    def immersed(m):
+        m = m.translated((0.0, 0.0, -T))
+        return m.immersed_part(water_depth=water_depth) if math.isfinite(water_depth) else m.immersed_part()
+
+    full = hull.to_capytaine()
+    mesh = immersed(full)
+    n_wet = int(mesh.nb_faces)
+    radius = math.nan
+    if refine:
+        # the whole surface is split before the waterline cut, so that the cut leaves small pieces only
+        beam = float(np.ptp(mesh.vertices[:, 1])) if n_wet else 2 * T
+        radius = target_radius(omega_max=omega_max, draught=T, beam=beam, g=g, water_depth=water_depth)
+        v, f = subdivide(full.vertices, full.faces, radius)
+        if len(f) != full.nb_faces:
+            mesh = immersed(cpt.Mesh(v, f, name=hull.name, auto_check=False))
     g_point = (xg, 0.0, float(kg) - T)
-    lid_mesh = mesh.generate_lid(z=-0.01 * T) if lid else None
+    lid_mesh = None
+    if lid:
+        # lid panels as large as the hull's typical (median) panel
+        lid_radius = float(np.median(mesh.faces_radiuses)) if mesh.nb_faces else None
+        lid_mesh = mesh.generate_lid(z=-0.01 * T, faces_max_radius=lid_radius)
     b = cpt.FloatingBody(mesh=mesh, lid_mesh=lid_mesh, dofs=cpt.rigid_body_dofs(rotation_center=g_point),
-                         center_of_mass=g_point, name=hull.name).with_only_dofs(["Roll"])
-    info = dict(draught=T, xg=xg, kg=float(kg), panels=int(mesh.nb_faces),
-                lid_panels=int(lid_mesh.nb_faces) if lid_mesh is not None else 0)
+                         center_of_mass=g_point, name=hull.name).with_only_dofs(list(dofs))
+    info = dict(draught=T, xg=xg, kg=float(kg), panels=int(mesh.nb_faces), mesh_panels=n_wet,
+                lid_panels=int(lid_mesh.nb_faces) if lid_mesh is not None else 0, refined=int(mesh.nb_faces != n_wet),
+                target_panel_radius=radius)
     return b, info
 
 
-def _key(hull, omegas, headings, kg, draught, lid, rho, g):
+def cache_key(hull, kind, omegas, headings, options) -> str:
+    """A hash of the mesh, the frequencies and headings and every option that changes a BEM result."""
     cpt = _capytaine()
     h = hashlib.sha256()
     h.update(hull.digest().encode())
     h.update(np.round(np.asarray(omegas, float), 12).tobytes())
     h.update(np.round(np.asarray(headings, float), 12).tobytes())
-    h.update(json.dumps([CACHE_VERSION, round(float(kg), 12), round(float(draught), 12), bool(lid), float(rho),
-                         float(g), cpt.__version__]).encode())
+    h.update(json.dumps([CACHE_VERSION, kind, cpt.__version__, options], sort_keys=True, default=str).encode())
     return h.hexdigest()[:24]
 
 
-def _to_file(ds, path):
+def cache_file(kind, key, cache_dir=None) -> Path:
+    """The NetCDF file of a cached BEM result (``kind`` names the problem: roll, coupled)."""
+    path = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    return path / f"{kind}_{key}.nc"
+
+
+def to_netcdf(ds, path):
+    """Write a Dataset holding complex variables (as ``_real`` and ``_imag`` pairs) to NetCDF, atomically."""
+    path = Path(path)
     out = ds.copy()
     for name in [v for v in ds.data_vars if np.iscomplexobj(ds[v])]:
         out[name + "_real"] = ds[name].real.assign_attrs(ds[name].attrs)
@@ -94,7 +148,8 @@ def _to_file(ds, path):
     tmp.replace(path)
 
 
-def _from_file(path):
+def from_netcdf(path):
+    """Read back a Dataset written by :func:`to_netcdf`; ``attrs["from_cache"]`` is set to 1."""
     import xarray as xr
 
     with xr.open_dataset(path, engine="h5netcdf") as f:
@@ -106,9 +161,73 @@ def _from_file(path):
     return ds
 
 
+_to_file, _from_file = to_netcdf, from_netcdf
+
+
+def check_frequencies(omegas, heading):
+    """Validated ``(omegas, headings)`` arrays [rad/s], [rad]."""
+    omegas = finite_array("omegas", np.atleast_1d(omegas))
+    if np.any(omegas <= 0):
+        raise ValueError(f"omegas must be positive [rad/s], got {omegas.min():g}; drop zero and negative frequencies")
+    if np.unique(omegas).size != omegas.size:
+        raise ValueError("omegas has repeated frequencies; give each frequency once")
+    headings = finite_array("heading", np.atleast_1d(heading))
+    if np.any(np.abs(headings) > 2 * math.pi + 1e-9):
+        raise ValueError(f"heading {headings.max():g} looks like degrees; pass it in radians (np.radians(...))")
+    return omegas, headings
+
+
+def solve(b, omegas, headings, *, rho=1025.0, g=9.81, water_depth=math.inf, n_threads=None, progress=True,
+          label="BEM"):
+    """Radiation problems of every dof of ``b`` and diffraction at each heading, frequency by frequency.
+
+    Returns
+    -------
+    (xarray.Dataset, int)
+        Capytaine's assembled dataset with ``omega`` in the order given and ``wave_direction`` in the order of
+        ``headings``; the number of threads used.
+    """
+    cpt = _capytaine()
+    solver = cpt.BEMSolver()
+    n_threads = default_threads() if n_threads is None else int(n_threads)
+    try:
+        import threadpoolctl  # noqa: F401 - Capytaine needs it to honour n_threads
+
+        thread_kw = dict(n_threads=n_threads)
+    except ImportError:
+        thread_kw = {}
+    depth = dict(water_depth=water_depth) if math.isfinite(water_depth) else {}
+    results = []
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    with Progress(TextColumn(label + " {task.fields[omega]:>7.3f} rad/s"), BarColumn(), MofNCompleteColumn(),
+                  TimeRemainingColumn(), disable=not progress, transient=True) as bar:
+        task = bar.add_task("bem", total=len(omegas), omega=omegas[0])
+        for w in omegas:
+            bar.update(task, omega=w)
+            problems = [cpt.RadiationProblem(body=b, radiating_dof=d, omega=float(w), rho=rho, g=g, **depth)
+                        for d in b.dofs]
+            problems += [cpt.DiffractionProblem(body=b, wave_direction=float(h), omega=float(w), rho=rho, g=g, **depth)
+                         for h in headings]
+            results += solver.solve_all(problems, progress_bar=False, **thread_kw)
+            bar.advance(task)
+    raw = cpt.assemble_dataset(results)
+    order = np.argsort(omegas)
+    if not np.allclose(raw.omega.values, omegas[order]):
+        raise RuntimeError("Capytaine returned other frequencies than asked; report this")
+    raw = raw.isel(omega=np.argsort(order))
+    if len(headings):
+        dirs = raw.wave_direction.values
+        raw = raw.isel(wave_direction=[int(np.argmin(np.abs(dirs - h))) for h in headings])
+    return raw, n_threads
+
+
 def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=9.81,
-              excitation=True, cache=True, cache_dir=None, n_threads=None, progress=True):
+              excitation=True, refine=True, cache=True, cache_dir=None, n_threads=None, progress=True):
     """Roll added inertia, radiation damping and wave excitation moment about G by Capytaine.
+
+    Roll alone: the hull is held in sway, heave and the other dofs while it rolls (see
+    :func:`shiproll.hull.seakeeping.hydrodynamics` for the coupled dofs).
 
     Parameters
     ----------
@@ -127,6 +246,9 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
         Also solve the diffraction problems for F4 (False: radiation only, about half the work).
     rho, g : float
         Water density [kg/m^3] and gravity [m/s^2].
+    refine : bool
+        Subdivide panels too large for the highest frequency or the hull's draught and beam
+        (:mod:`shiproll.hull.refine`); the counts before and after are in the attributes.
     cache : bool
         Keep the result in a NetCDF file keyed by a hash of mesh, frequencies and options; a second
         call with the same inputs reads it back and solves nothing.
@@ -142,7 +264,8 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
     xarray.Dataset
         Over ``omega`` (and ``wave_heading``): ``added_inertia`` A44 [kg m^2], ``radiation_damping`` B44
         [N m s], ``excitation_moment`` F4 (complex, [N m/m]), its ``_amplitude`` and ``_phase``,
-        ``froude_krylov_moment``. Attributes: ``panels``, ``lid_panels``, ``draught``, ``kg``, ``from_cache``.
+        ``froude_krylov_moment``. Attributes: ``panels`` (solved), ``mesh_panels`` (wetted panels of the hull
+        before refinement), ``lid_panels``, ``draught``, ``kg``, ``from_cache``.
 
     Examples
     --------
@@ -152,61 +275,26 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
     import xarray as xr
 
     cpt = _capytaine()
-    omegas = finite_array("omegas", np.atleast_1d(omegas))
-    if np.any(omegas <= 0):
-        raise ValueError(f"omegas must be positive [rad/s], got {omegas.min():g}; drop zero and negative frequencies")
-    if np.unique(omegas).size != omegas.size:
-        raise ValueError("omegas has repeated frequencies; give each frequency once")
-    headings = finite_array("heading", np.atleast_1d(heading))
-    if np.any(np.abs(headings) > 2 * math.pi + 1e-9):
-        raise ValueError(f"heading {headings.max():g} looks like degrees; pass it in radians (np.radians(...))")
+    omegas, headings = check_frequencies(omegas, heading)
     kg = positive_float("kg", kg)
     T = hull._resolve_draught(draught, None, rho)
     if not excitation:
         headings = np.array([])
-    key = _key(hull, omegas, headings, kg, T, lid, rho, g)
-    path = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    path = path / f"roll_{key}.nc"
+    opts = [round(float(kg), 12), round(float(T), 12), bool(lid), float(rho), float(g), bool(refine)]
+    key = cache_key(hull, "roll", omegas, headings, opts)
+    path = cache_file("roll", key, cache_dir)
     if cache and path.is_file():
-        return _from_file(path)
-    b, info = body(hull, kg=kg, draught=T, lid=lid)
-    solver = cpt.BEMSolver()
-    n_threads = default_threads() if n_threads is None else int(n_threads)
-    try:
-        import threadpoolctl  # noqa: F401 - Capytaine needs it to honour n_threads
-
-        thread_kw = dict(n_threads=n_threads)
-    except ImportError:
-        thread_kw = {}
-    results = []
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-    with Progress(TextColumn("BEM roll {task.fields[omega]:>7.3f} rad/s"), BarColumn(), MofNCompleteColumn(),
-                  TimeRemainingColumn(), disable=not progress, transient=True) as bar:
-        task = bar.add_task("bem", total=omegas.size, omega=omegas[0])
-        for w in omegas:
-            bar.update(task, omega=w)
-            problems = [cpt.RadiationProblem(body=b, radiating_dof="Roll", omega=float(w), rho=rho, g=g)]
-            problems += [cpt.DiffractionProblem(body=b, wave_direction=float(h), omega=float(w), rho=rho, g=g)
-                         for h in headings]
-            results += solver.solve_all(problems, progress_bar=False, **thread_kw)
-            bar.advance(task)
-    raw = cpt.assemble_dataset(results)
+        return from_netcdf(path)
+    b, info = body(hull, kg=kg, draught=T, lid=lid, refine=refine, omega_max=float(omegas.max()), g=g)
+    raw, n_threads = solve(b, omegas, headings, rho=rho, g=g, n_threads=n_threads, progress=progress,
+                           label="BEM roll")
     a44 = raw["added_mass"].sel(influenced_dof="Roll", radiating_dof="Roll").values
     b44 = raw["radiation_damping"].sel(influenced_dof="Roll", radiating_dof="Roll").values
     if headings.size:
-        f4 = raw["excitation_force"].sel(influenced_dof="Roll").values  # (omega, wave_direction)
-        fk = raw["Froude_Krylov_force"].sel(influenced_dof="Roll").values
+        f4 = raw["excitation_force"].sel(influenced_dof="Roll").transpose("omega", "wave_direction").values
+        fk = raw["Froude_Krylov_force"].sel(influenced_dof="Roll").transpose("omega", "wave_direction").values
     else:
         f4 = fk = np.zeros((omegas.size, 0), complex)
-    order = np.argsort(omegas)
-    if not np.allclose(raw.omega.values, omegas[order]):
-        raise RuntimeError("Capytaine returned other frequencies than asked; report this")
-    inv = np.argsort(order)
-    a44, b44, f4, fk = a44[inv], b44[inv], f4[inv], fk[inv]
-    dirs = raw.wave_direction.values if headings.size else np.array([])
-    pick = [int(np.argmin(np.abs(dirs - h))) for h in headings]
-    f4, fk = f4[:, pick], fk[:, pick]
     ds = xr.Dataset(
         {"added_inertia": ("omega", a44, attrs("added_inertia")),
          "radiation_damping": ("omega", b44, attrs("radiation_damping")),
@@ -221,23 +309,66 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
                     n_threads=n_threads, cache_key=key, from_cache=0,
                     phase_convention="exp(-i omega t), unit wave amplitude, Capytaine's")
     if cache:
-        _to_file(ds, path)
+        to_netcdf(ds, path)
     return ds
 
 
-def haskind_damping(ds, rho=None, g=None):
-    """B44 from the excitation moment over all headings by the Haskind relation (deep water) [N m s].
+def wavenumber(omega, g=9.81, water_depth=math.inf):
+    """Wavenumber ``k`` [1/m] and group velocity ``c_g`` [m/s] of linear waves (finite depth where given)."""
+    from .refine import wavelength
 
-    ``B44 = omega^3 / (4 pi rho g^3) int_0^{2 pi} |F4(beta)|^2 d beta``; ``ds`` must hold headings evenly
+    w = np.atleast_1d(np.asarray(omega, float))
+    k = np.array([2 * math.pi / wavelength(wi, g, water_depth) for wi in w])
+    if math.isfinite(water_depth):
+        kh = k * water_depth
+        cg = 0.5 * w / k * (1 + np.where(kh < 20, 2 * kh / np.sinh(np.minimum(2 * kh, 700)), 0.0))
+    else:
+        cg = 0.5 * w / k
+    return k, cg
+
+
+def haskind_damping(ds, rho=None, g=None, water_depth=None):
+    """Radiation damping from the excitation over all headings by the Haskind relation.
+
+    ``B_ij = k / (8 pi rho g c_g) Re int_0^{2 pi} F_i(beta) conj(F_j(beta)) d beta`` (Newman 1962), which is
+    ``omega^3 / (4 pi rho g^3) int |F4|^2 d beta`` on the diagonal in deep water. ``ds`` must hold headings evenly
     spread over the full circle (the integral is the periodic trapezoidal rule).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        :func:`radiation` (roll only: returns B44 over ``omega`` [N m s]) or
+        :func:`shiproll.hull.seakeeping.hydrodynamics` (returns the matrix over ``omega``, ``influenced_dof``,
+        ``radiating_dof`` as a DataArray, in N s/m, N s and N m s as the dofs are).
+    rho, g, water_depth : float, optional
+        Default the dataset's attributes.
+
+    Examples
+    --------
+    >>> from shiproll.hull.bem import haskind_damping  # doctest: +SKIP
+    >>> b44 = haskind_damping(radiation(hull, [1.0], kg=2.0, heading=np.linspace(0, 2 * np.pi, 24, endpoint=False)))  # doctest: +SKIP
     """
     rho = ds.attrs["rho"] if rho is None else rho
     g = ds.attrs["g"] if g is None else g
-    beta = ds.wave_heading.values
+    depth = ds.attrs.get("water_depth", math.inf) if water_depth is None else water_depth
+    depth = math.inf if depth is None or (isinstance(depth, float) and math.isnan(depth)) or depth <= 0 else depth
     w = ds.omega.values
-    f2 = np.abs(ds.excitation_moment.values) ** 2
-    integral = f2.mean(axis=1) * 2 * math.pi
-    return w**3 / (4 * math.pi * rho * g**3) * integral if beta.size > 2 else np.full(w.shape, np.nan)
+    if ds.wave_heading.size <= 2:
+        raise ValueError("the Haskind relation needs the excitation at headings spread over the whole circle; "
+                         "solve with heading=np.linspace(0, 2 * np.pi, 24, endpoint=False)")
+    k, cg = wavenumber(w, g, float(depth))
+    factor = k / (8 * math.pi * rho * g * cg) * 2 * math.pi
+    if "excitation_moment" in ds:
+        f = ds.excitation_moment.values
+        return factor * (np.abs(f) ** 2).mean(axis=1)
+    f = ds.excitation_force.transpose("omega", "wave_heading", "influenced_dof").values
+    mat = np.einsum("whi,whj->wij", f, f.conj()).real / f.shape[1]
+    import xarray as xr
+
+    dofs = ds.influenced_dof.values
+    return xr.DataArray(factor[:, None, None] * mat, dims=("omega", "influenced_dof", "radiating_dof"),
+                        coords={"omega": w, "influenced_dof": dofs, "radiating_dof": dofs},
+                        name="haskind_damping", attrs=attrs("radiation_damping_matrix"))
 
 
 def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=1025.0, g=9.81, cache=True,
@@ -247,7 +378,7 @@ def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=10
     Parameters
     ----------
     hulls : sequence of three Hull
-        Fine, medium, coarse meshes of the same hull.
+        Fine, medium, coarse meshes of the same hull (solved as given, without refinement).
     omega : float
         Frequency [rad/s].
     ratio : float
@@ -262,7 +393,7 @@ def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=10
 
     if len(hulls) != 3:
         raise ValueError(f"a convergence study needs three meshes (fine, medium, coarse), got {len(hulls)}")
-    runs = [radiation(h, [omega], kg=kg, draught=draught, lid=lid, rho=rho, g=g, cache=cache,
+    runs = [radiation(h, [omega], kg=kg, draught=draught, lid=lid, rho=rho, g=g, refine=False, cache=cache,
                       cache_dir=cache_dir, progress=progress) for h in hulls]
     out = {name: stern(*[float(r[name].values[0]) for r in runs], ratio)
            for name in ("added_inertia", "radiation_damping")}

@@ -102,7 +102,7 @@ class HullRollModel:
         from .bem import radiation
 
         o = self.options
-        ds = radiation(self.hull, omegas, kg=self.kg, draught=self.draught, heading=heading, lid=o["lid"],
+        ds = (o.get("potential_flow") or radiation)(self.hull, omegas, kg=self.kg, draught=self.draught, heading=heading, lid=o["lid"],
                        rho=o["rho"], g=o["g"], cache=o["cache"], cache_dir=o["cache_dir"], progress=o["progress"])
         return ds.excitation_moment.isel(wave_heading=0).values
 
@@ -155,8 +155,12 @@ class HullRollModel:
 
 def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=None, speed=0.0, bilge_keels=None,
                amplitude=DEFAULT_AMPLITUDE, damping="ikeda", eddy_variant=None, rho=1025.0, g=9.81, nu=1.14e-6, lid=True,
-               cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20) -> HullRollModel:
+               cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20, potential_flow=None) -> HullRollModel:
     """Build the roll model of a hull (SPEC 13); see :meth:`shiproll.RollModel.from_hull` for the parameters.
+
+    ``potential_flow``: a function with the signature of :func:`shiproll.hull.radiation` giving A44, B44 and F4
+    (default :func:`~shiproll.hull.radiation`, roll alone with sway and heave held;
+    :func:`shiproll.hull.seakeeping.coupled_roll_model` passes the coupled ones).
 
     Returns
     -------
@@ -198,7 +202,7 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
     opts = dict(kg=kg, draught=T, lid=lid, rho=rho, g=g, cache=cache, cache_dir=cache_dir, progress=progress)
     a44 = b44 = math.nan
     for _ in range(int(max_iter)):
-        ds = radiation(hull, [w], excitation=False, **opts)
+        ds = (potential_flow or radiation)(hull, [w], excitation=False, **opts)
         a44 = float(ds.added_inertia.values[0])
         b44 = float(ds.radiation_damping.values[0])
         history.append((w, a44))
@@ -229,7 +233,7 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
     return HullRollModel(model=model, hull=hull, displacement=mass, draught=T, kg=kg, gm=gm, dry_inertia=i_dry,
                          added_inertia=a44, total_inertia=i_tot, omega_n=w, wave_damping=b44, linear_damping=b1,
                          quadratic_damping=b2, amplitude=amp, damping=comp, hydrostatics=hyd, gz=gzt,
-                         iterations=history, options=dict(opts, speed=speed))
+                         iterations=history, options=dict(opts, speed=speed, potential_flow=potential_flow))
 
 
 def _eddy_variant(v):

@@ -1,0 +1,130 @@
+"""Panel refinement for the boundary-element solver: a mesh coarser than the BEM needs is subdivided.
+
+A constant-panel BEM needs panels small against the shortest wavelength solved and against the hull's
+own dimensions (draught, beam): Capytaine's rule of thumb is a wavelength of at least 8 panel radii.
+CAD exports often hold a few large flat faces (a box as 12 triangles); those are split here into
+``n x n`` similar faces until every panel meets the target size. Subdividing flat faces keeps the
+surface exactly as it is, so the hydrostatics (computed on the hull's own surface) do not change.
+Subdivided faces need not match their neighbours vertex for vertex: a constant-panel method only needs the
+panels to tile the surface.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: panels per shortest wavelength (Capytaine's ``minimal_computable_wavelength`` is 8 face radii)
+PANELS_PER_WAVELENGTH = 8.0
+#: panel radii per smallest wetted dimension (the draught or the half-beam)
+PANELS_PER_DIMENSION = 4.0
+
+
+def wavelength(omega, g=9.81, water_depth=math.inf) -> float:
+    """Length [m] of a linear gravity wave of frequency ``omega`` [rad/s] (finite depth where given).
+
+    Examples
+    --------
+    >>> round(wavelength(1.0), 3)   # deep water: 2 pi g / omega^2
+    61.638
+    """
+    omega = float(omega)
+    k = omega**2 / g
+    if math.isfinite(water_depth):
+        from scipy.optimize import brentq
+
+        h = float(water_depth)
+        k = brentq(lambda kk: kk * math.tanh(kk * h) - omega**2 / g, 1e-12, k / math.tanh(min(k * h, 50.0)) + 10 / h)
+    return 2 * math.pi / k
+
+
+def face_radii(vertices, faces) -> np.ndarray:
+    """Largest distance from each face's centre to its corners [m] (Capytaine's face radius).
+
+    ``faces`` of shape (n, 4), triangles repeating their last vertex.
+    """
+    p = np.asarray(vertices, float)[np.asarray(faces)]
+    tri = np.asarray(faces)[:, 3] == np.asarray(faces)[:, 2]
+    centre = np.where(tri[:, None], p[:, :3].mean(axis=1), p.mean(axis=1))
+    return np.linalg.norm(p - centre[:, None, :], axis=2).max(axis=1)
+
+
+def target_radius(*, omega_max=None, draught, beam, g=9.81, water_depth=math.inf) -> float:
+    """The largest panel radius [m] the BEM is given: the smaller of ``wavelength / 8`` at the highest
+    frequency and ``min(draught, beam / 2) / 4``."""
+    size = min(float(draught), 0.5 * float(beam)) / PANELS_PER_DIMENSION
+    if omega_max is not None:
+        size = min(size, wavelength(omega_max, g, water_depth) / PANELS_PER_WAVELENGTH)
+    return size
+
+
+def _templates(n):
+    """Parametric points and sub-faces of one triangle and one quad split ``n x n``."""
+    tri_pts = [(i / n, j / n) for i in range(n + 1) for j in range(n + 1 - i)]
+    index = {p: k for k, p in enumerate((i, j) for i in range(n + 1) for j in range(n + 1 - i))}
+    tri_faces = []
+    for i in range(n):
+        for j in range(n - i):
+            a, b, c = index[(i, j)], index[(i + 1, j)], index[(i, j + 1)]
+            tri_faces.append((a, b, c, c))
+            if i + j <= n - 2:
+                d = index[(i + 1, j + 1)]
+                tri_faces.append((b, d, c, c))
+    s = np.linspace(0.0, 1.0, n + 1)
+    quad_pts = [(si, tj) for si in s for tj in s]
+    q = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
+    quad_faces = np.stack([q[:-1, :-1], q[1:, :-1], q[1:, 1:], q[:-1, 1:]], axis=-1).reshape(-1, 4)
+    u, v = np.array(tri_pts).T
+    w_tri = np.stack([1 - u - v, u, v], axis=1)                      # weights of corners a, b, c
+    s, t = np.array(quad_pts).T
+    w_quad = np.stack([(1 - s) * (1 - t), s * (1 - t), s * t, (1 - s) * t], axis=1)
+    return w_tri, np.asarray(tri_faces), w_quad, quad_faces
+
+
+def subdivide(vertices, faces, max_radius):
+    """Split every face larger than ``max_radius`` [m] into ``n x n`` similar faces.
+
+    Parameters
+    ----------
+    vertices : ndarray, shape (m, 3)
+    faces : ndarray of int, shape (n, 4)
+        Quads, or triangles repeating their last vertex; orientation is kept.
+    max_radius : float
+        Largest face radius wanted [m].
+
+    Returns
+    -------
+    (vertices, faces) : the refined panels (faces of shape (k, 4)).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.0]])
+    >>> v2, f2 = subdivide(v, np.array([[0, 1, 2, 3]]), 0.2)
+    >>> len(f2), bool(face_radii(v2, f2).max() <= 0.2)
+    (16, True)
+    """
+    max_radius = float(max_radius)
+    if not max_radius > 0:
+        raise ValueError(f"max_radius={max_radius:g} m must be positive")
+    v = np.asarray(vertices, float)
+    f = np.asarray(faces, dtype=np.int64)
+    n_split = np.maximum(1, np.ceil(face_radii(v, f) / max_radius - 1e-9)).astype(int)
+    if np.all(n_split == 1):
+        return v, f
+    out_v, out_f = [v], [f[n_split == 1]]
+    offset = len(v)
+    tri = f[:, 3] == f[:, 2]
+    for n in np.unique(n_split[n_split > 1]):
+        w_tri, sub_tri, w_quad, sub_quad = _templates(int(n))
+        for mask, w, sub, corners in ((tri, w_tri, sub_tri, 3), (~tri, w_quad, sub_quad, 4)):
+            group = f[(n_split == n) & mask]
+            if not len(group):
+                continue
+            pts = np.einsum("pc,fcx->fpx", w, v[group[:, :corners]])  # (faces, points, 3)
+            k = pts.shape[1]
+            out_v.append(pts.reshape(-1, 3))
+            out_f.append((sub[None, :, :] + offset + k * np.arange(len(group))[:, None, None]).reshape(-1, 4))
+            offset += pts.shape[0] * k
+    return np.concatenate(out_v), np.concatenate(out_f)
