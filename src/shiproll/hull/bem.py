@@ -49,7 +49,7 @@ def default_threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=True, omega_max=None, water_depth=math.inf,
+def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omega_max=None, water_depth=math.inf,
          g=9.81):
     """The immersed Capytaine body of the hull with rigid-body dofs about G, waterline at z = 0.
 
@@ -224,7 +224,7 @@ def solve(b, omegas, headings, *, rho=1025.0, g=G, water_depth=math.inf, n_threa
 
 
 def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=G,
-              excitation=True, refine=True, cache=True, cache_dir=None, n_threads=None, progress=True):
+              excitation=True, refine=False, cache=True, cache_dir=None, n_threads=None, progress=True):
     """Roll added inertia, radiation damping and wave excitation moment about G by Capytaine.
 
     Roll alone: the hull is held in sway, heave and the other dofs while it rolls (see

@@ -81,7 +81,7 @@ def _dof_array(mat, dofs, name):
 
 # ---------------------------------------------------------------------------------------------- potential flow
 def hydrodynamics(hull, omegas, *, kg, draught=None, heading=math.pi / 2, dofs=DOFS, lid=True, rho=1025.0,
-                  g=9.81, water_depth=math.inf, refine=True, cache=True, cache_dir=None, n_threads=None,
+                  g=9.81, water_depth=math.inf, refine=False, cache=True, cache_dir=None, n_threads=None,
                   progress=True):
     """Added mass, radiation damping and wave excitation of the hull's rigid-body dofs about G (Capytaine).
 
@@ -414,7 +414,7 @@ def solve_motions(hydro, mass, stiffness, *, free=None, springs=None, dampers=No
 
 def raos(hull, omegas, *, kg, kxx, kyy=None, kzz=None, draught=None, displacement=None, heading=math.pi / 2,
          free=BEAM_SEA_DOFS, springs=None, dampers=None, wave_amplitude=None, damping="ikeda", bilge_keels=None,
-         eddy_variant=None, rho=1025.0, g=9.81, nu=1.14e-6, water_depth=math.inf, lid=True, refine=True, cache=True,
+         eddy_variant=None, rho=1025.0, g=9.81, nu=1.14e-6, water_depth=math.inf, lid=True, refine=False, cache=True,
          cache_dir=None, n_threads=None, progress=True):
     """Response amplitude operators of the hull in regular waves, from the hull and its loading condition.
 
@@ -626,7 +626,7 @@ def effective_roll(hydro, mass, stiffness, *, free=None, springs=None, dampers=N
 
 def coupled_radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=9.81,
                       excitation=True, cache=True, cache_dir=None, progress=True, free=BEAM_SEA_DOFS, springs=None,
-                      dampers=None, kyy=None, kzz=None, water_depth=math.inf, refine=True):
+                      dampers=None, kyy=None, kzz=None, water_depth=math.inf, refine=False):
     """:func:`shiproll.hull.radiation`'s Dataset with the coupling to the other free dofs folded into roll.
 
     ``added_inertia``, ``radiation_damping`` and ``excitation_moment`` are :func:`effective_roll`'s: the roll of a
