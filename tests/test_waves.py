@@ -235,3 +235,15 @@ def test_a_linear_ship_under_the_default_gusts_rolls_as_a_gaussian_process():
     kurt, kurt_se, ratio, ratio_se = _gaussian_check(96, 8000.0)
     assert abs(kurt - 3.0) < 4 * kurt_se, (kurt, kurt_se)
     assert abs(ratio - 1.0) < 0.1, (ratio, ratio_se)
+
+
+def test_dead_ship_level2_takes_the_wave_and_gust_counts():
+    from shiproll.sgisc import dead_ship_level2
+
+    d = sr.seaway.ScatterDiagram(hs=[1.0], tz=[6.0], probability=[[1.0]])
+    opts = dict(exposure=10.0, realisations=2, wind_speed=15.0, wind_area=300.0, wind_lever=5.0, inertia=1e7,
+                failure_angle=0.3)
+    given = dead_ship_level2(sr.RollModel(1.0, zeta=0.1), d, n_components=16, gust_components=24, **opts)
+    assert given.dataset.attrs["n_components"] == 16 and given.dataset.attrs["gust_components"] == 24
+    default = dead_ship_level2(sr.RollModel(1.0, zeta=0.1), d, **opts)
+    assert default.dataset.attrs["gust_components"] == "converged"

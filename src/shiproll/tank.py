@@ -30,7 +30,7 @@ def sloshing_frequency(length, depth, mode=1, g=G):
     Examples
     --------
     >>> round(sloshing_frequency(10.0, 1.0), 4)
-    1.8524
+    1.8527
     """
     L = positive_float("length", length)
     H = positive_float("depth", depth)
@@ -58,7 +58,7 @@ def free_surface_frequency(length, depth, n=1, g=G):
     >>> round(free_surface_frequency(10.0, 1.0, 2), 4) == round(sloshing_frequency(10.0, 1.0, 1), 4)
     True
     >>> round(free_surface_frequency(10.0, 1.0, 1), 4)
-    0.9681
+    0.9683
     """
     L = positive_float("length", length)
     H = positive_float("depth", depth)

@@ -103,7 +103,10 @@ def sgisc(
     failure_deg: float = typer.Option(None, "--failure-deg", help="dead ship level 2: failure angle [deg] "
                                       "(default: capsize at the angle of vanishing stability)"),
     r_ds0: float = typer.Option(None, "--r-ds0", help="dead ship level 2: standard R_DS0 (not found: give it)"),
-    components: int = typer.Option(200, "--components", help="dead ship level 2: wave components per realisation"),
+    components: int = typer.Option(None, "--components", help="dead ship level 2: wave components per realisation "
+                                   "(default: as many as make the roll statistics converge)"),
+    gust_components: int = typer.Option(None, "--gust-components", help="dead ship level 2: gust components per "
+                                        "realisation (default: chosen for the roll)"),
     rho: float = RHO,
     output: Path = typer.Option(Path("shiproll-sgisc"), "-o", "--output", help="output folder"),
 ):
@@ -170,7 +173,7 @@ def sgisc(
                               omega_n=omega_n, kxx=kxx, wind_speed=wind_speed, wind_coefficient=wind_coefficient,
                               gusts=gusts, r_ds0=r_ds0,
                               failure_angle=None if failure_deg is None else math.radians(failure_deg),
-                              n_components=components, rho=rho)
+                              n_components=components, gust_components=gust_components, rho=rho)
             with console.status("dead-ship condition ..."):
                 part = assess_dead_ship(h, kg=kg, level1=level1, diagram=diagram, level2=level2,
                                         always_level2=always_level2)

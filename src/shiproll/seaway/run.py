@@ -14,6 +14,7 @@ the statistics.
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import xarray as xr
@@ -84,7 +85,8 @@ def _reduce(ds, i0, dt, T, ang, ns, record) -> dict:
     phi_exp = phi[:, i0:]
     finite = np.isfinite(phi_exp)
     peak = np.where(finite.any(axis=1), np.abs(np.where(finite, phi_exp, 0.0)).max(axis=1), np.nan)
-    with np.errstate(all="ignore"):
+    with warnings.catch_warnings(), np.errstate(all="ignore"):  # a realisation capsized early has no samples
+        warnings.simplefilter("ignore", RuntimeWarning)
         var = np.where(np.isfinite(ct) | wcap, np.nan, np.nanvar(phi_exp[:, :ns - i0], axis=1))
     fpt, up, down = _crossings(phi, i0, ang, dt, ct)
     fpt = np.where(fpt <= T, fpt, np.nan)

@@ -118,7 +118,8 @@ def _wind_speeds(wind_speed, diagram):
 
 def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_speed=None, wind_area=None,
                      wind_lever=None, wind_coefficient=1.0, gusts=True, inertia=None, alpha0=1.0,
-                     failure_angle=None, r_ds0=None, level=0.95, n_components=200, top=5, kg=None, zeta=None,
+                     failure_angle=None, r_ds0=None, level=0.95, n_components=None, gust_components=None, top=5,
+                     kg=None, zeta=None,
                      omega_n=None, kxx=None, draught=None, rho=1025.0, **run_options):
     """Dead-ship level 2: the long-term index ``C = sum W_i C_S,i`` with its bounds, every step reported.
 
@@ -149,8 +150,11 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
         The standard ``R_DS0``; without it the verdict is undetermined.
     level : float
         Confidence level of the intervals.
-    n_components : int
-        Wave components per realisation.
+    n_components : int, optional
+        Wave components per realisation; None: as many as make the roll statistics converge
+        (:func:`shiproll.seaway.run`).
+    gust_components : int, optional
+        Gust components per realisation; None: chosen for the roll (:class:`shiproll.seaway.Wind`).
     top : int
         Sea states listed in the report, largest contribution ``W_i C_S,i`` first.
     run_options
@@ -218,7 +222,8 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
                             gamma=diagram.gamma)
         wind = None
         if u > 0:
-            wind = Wind(speed=u, area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient, gusts=gusts)
+            wind = Wind(speed=u, area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient, gusts=gusts,
+                        n_components=gust_components)
         ds = assess(ship, dg, exposure=exposure, realisations=realisations, seed=seed, wind=wind, alpha0=alpha0,
                     inertia=inertia, angles=None if fa is None else [fa], n_components=n_components, level=level,
                     **run_options)
@@ -291,5 +296,6 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
     ds = xr.Dataset(data, coords=coords)
     ds.attrs.update(criterion="dead-ship condition, level 2", outcome=outcome, realisations=int(realisations),
                     seed=int(seed), confidence_level=float(level), spectrum=diagram.spectrum, gamma=diagram.gamma,
-                    n_components=int(n_components), event=event)
+                    n_components="converged" if n_components is None else int(n_components),
+                    gust_components="converged" if gust_components is None else int(gust_components), event=event)
     return CriterionResult("dead-ship condition, level 2", ds, steps, outcome, verdict, nf, searched=SEARCHED)
