@@ -249,8 +249,11 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
                                             if unsettled else ")")
 
     steps = list(model_lines)
-    hull_f4 = hasattr(ship, "excitation_moment")
-    steps.append(("wave roll moment", "the hull's F4 / I_total (BEM)" if hull_f4 else
+    from ..waves import ModelWithWaveMoment
+
+    table = isinstance(ship, ModelWithWaveMoment)
+    hull_f4 = hasattr(ship, "excitation_moment") or table
+    steps.append(("wave roll moment", f"the hull's F4 / I_total ({'scenario table' if table else 'BEM'})" if hull_f4 else
                   f"effective wave slope, alpha0 = {float(alpha0):g} (no hull F4)"))
     steps += [("sea states", f"{int(run.sum())} of {m} x {n} with W_i > 0 ({diagram.spectrum} spectrum)"),
               ("exposure", f"{float(exposure):g} s per sea state ({float(exposure) / 3600.0:.3g} h)"),
