@@ -1,4 +1,4 @@
-"""Peak memory and time of basin maps with and without a Zarr store (issue 12).
+"""Peak memory and time of basin maps with and without a Zarr store.
 
 Run: ``python benchmarks/bench_basins_store.py [--sizes 1000 2000] [--periods 3]``
 

@@ -27,7 +27,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_BASE = "01517e3"  # the engine before engine/contact.py (session 2 of the project)
+DEFAULT_BASE = "01517e3"  # the engine before engine/contact.py (an earlier release of this package)
 
 CASES = r'''
 import json, math, sys, time

@@ -1,4 +1,4 @@
-"""Benchmark of the ensemble engine and the basin maps (issue 4). Run: python benchmarks/bench_ensemble.py
+"""Benchmark of the ensemble engine and the basin maps. Run: python benchmarks/bench_ensemble.py
 
 Prints, in one run and on the same machine:
 

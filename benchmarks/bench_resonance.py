@@ -1,4 +1,4 @@
-"""Benchmark of the HERM sweep (issue 5). Run: python benchmarks/bench_resonance.py
+"""Benchmark of the HERM sweep. Run: python benchmarks/bench_resonance.py
 
 A 40-frequency sweep up and down (0.6 to 1.4 omega_n) of a harmonic moment m0 = 3 1/s^2 (peak roll about
 22 deg near 3.9 rad/s) on the tank model of ``examples/tank_no_barrier.toml`` (omega_n 4.2 rad/s, zeta 0.14,

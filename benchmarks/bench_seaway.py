@@ -1,4 +1,4 @@
-"""Benchmark of the seaway realisations (issue 10). Run: python benchmarks/bench_seaway.py
+"""Benchmark of the seaway realisations. Run: python benchmarks/bench_seaway.py
 
 Prints, in one run and on the same machine, realisation-hours simulated per second of wall time for the
 example ship (``examples/seaway/softening.toml``: natural period 14 s, quadratic damping, capsize at

@@ -1,4 +1,4 @@
-"""Benchmark of the core simulator (issue 2). Run: python benchmarks/bench_simulate.py
+"""Benchmark of the core simulator. Run: python benchmarks/bench_simulate.py
 
 1. One trajectory of 200 forcing periods of the benchmark case (bench_case.toml: the tank model in moderate
    waves, barrier at -20 deg): the compiled

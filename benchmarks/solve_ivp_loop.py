@@ -2,7 +2,7 @@
 
 Handles the barrier (impact law at a terminal event), dry friction (a terminal event at phi' = 0
 that flips the branch or starts a stick, and a release event while stuck) and capsize. It is written
-independently of the engine from SPEC 3 and 5.
+independently of the engine from the equation of motion and the impact law.
 """
 
 import math

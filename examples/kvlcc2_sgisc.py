@@ -8,10 +8,10 @@ loaded as in the model tests (KG 18.6 m, KXX 23.2 m, depth 30 m); its roll model
 every one of them used here is marked as assumed, and the printout names the standard's values that were
 missing once, at its end:
 
-* parametric roll, level 1: a wave as long as the ship and ``H = 0.0167 L`` (as the task named it), service
+* parametric roll, level 1: a wave as long as the ship and ``H = 0.0167 L`` (assumed for this example, not the guideline's), service
   speed 15.5 kn; no ``R_PR``;
 * level 2 checks 1 and 2: the ship's own wave (``lambda = L``, ``H = L / 60``, weight 1, illustrative), a service
-  speed of 17 kn, ``R_PR0 = 0.06`` for check 1 and a 25 deg roll limit for check 2 (as the task named them); no
+  speed of 17 kn, ``R_PR0 = 0.06`` for check 1 and a 25 deg roll limit for check 2 (assumed for this example, not the guideline's); no
   ``R_PR1`` (check 2's standard);
 * dead ship, level 1 (the IS Code weather criterion in the guideline's place): a windage of the freeboard
   (30 - 20.8 m) x 320 m and a 40 m x 20 m superstructure, ``theta1 = 20 deg`` (all assumed);

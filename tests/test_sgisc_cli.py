@@ -83,7 +83,7 @@ def test_the_dead_ship_condition_writes_its_report_datasets_and_figure(tmp_path)
     assert "pass " not in text and "give --hours" in text  # the API's words said as options
     with xr.open_dataset(out / "dead_ship_level1.nc", engine="h5netcdf") as ds:
         assert ds.area_a.attrs["units"] == "m rad" and float(ds.steady_wind_heeling_lever) > 0
-        assert float(ds.gm) == pytest.approx(5.74, abs=5e-3) and float(ds.area_ratio) < 1
+        assert float(ds.gm) == pytest.approx(5.670, abs=5e-3) and float(ds.area_ratio) < 1
     with xr.open_dataset(out / "dead_ship_level2.nc", engine="h5netcdf") as ds:
         assert ds.short_term_index.dims == ("hs", "tz") and float(ds.r_ds0) == 0.5
         assert (ds.sea_state_wind_speed == 20.0).all()

@@ -1,4 +1,4 @@
-"""Calibration of the tank excitation from the reported no-barrier roll envelope (issue 13).
+"""Calibration of the tank excitation from the reported no-barrier roll envelope.
 
 Grace, Ibrahim & Pilipchuk (2011, Part II) report the no-barrier roll of the tank model at two wave-maker
 motor speeds; only the roll range is available here (the records are not):
@@ -9,7 +9,7 @@ motor speeds; only the roll range is available here (the records are not):
 The model coefficients are the paper's and stay fixed (omega_n 4.2 rad/s, zeta 0.14, a 0.05 1/rad,
 M_f 0.84 1/s^2, restoring from the 82 deg capsize angle). What is fitted, per motor speed, is
 
-* ``alpha0``: the effective wave-slope coefficient of SPEC 4, with the incident wave amplitude held at the
+* ``alpha0``: the effective wave-slope coefficient of the tank's slope model, with the incident wave amplitude held at the
   nominal ``H1`` (only the product ``alpha0 * h`` enters the moment, so the two cannot be told apart);
 * ``constant``: a constant moment per unit inertia [1/s^2] for the non-zero mean roll (the paper's
   zero-frequency FFT line).
@@ -71,7 +71,7 @@ def tank_model() -> sr.RollModel:
 
 
 def wave_omegas(motor_speed: float, offset: float = REFLECTED_OFFSET) -> tuple[float, float]:
-    """Principal wave (twice the motor speed, SPEC 4) and reflected-component frequencies [rad/s]."""
+    """Principal wave (twice the motor speed: two strokes a revolution) and reflected-component frequencies [rad/s]."""
     return 2.0 * motor_speed, 2.0 * motor_speed + offset
 
 
@@ -83,7 +83,7 @@ def beat_period(motor_speed: float, offset: float = REFLECTED_OFFSET) -> float:
 
 def tank_excitation(motor_speed, alpha0, constant=0.0, *, ratio=REFLECTION_RATIO, phase_deg=PHASE_DEG,
                     offset=REFLECTED_OFFSET, h1=H1):
-    """Incident + reflected waves (SPEC 4 slope model) plus a constant moment [1/s^2]."""
+    """Incident + reflected waves plus a constant moment [1/s^2]."""
     w1, w2 = wave_omegas(motor_speed, offset)
     waves = sr.WaveExcitation([sr.WaveComponent(h1, w1), sr.WaveComponent(ratio * h1, w2, math.radians(phase_deg))],
                               alpha0=alpha0)
@@ -204,7 +204,7 @@ def _finite_depth_wavenumber(omega, depth, g=G_STANDARD):
 def physical_meaning(motor_speed, alpha0, alpha0_err, h1=H1, offset=REFLECTED_OFFSET, ratio=REFLECTION_RATIO) -> dict:
     """What the fitted ``alpha0 * h1`` stands for: moment amplitude, wave slope, wave height, steepness.
 
-    The moment of SPEC 4 is ``alpha0 omega_n^2 (pi h / lambda)``; ``pi h / lambda`` is the largest slope of a
+    The tank's slope moment is ``alpha0 omega_n^2 (pi h / lambda)``; ``pi h / lambda`` is the largest slope of a
     deep-water wave of height ``h``. With ``alpha0 = 1`` (the wave slope acting in full) the fitted product
     is therefore a wave of height ``alpha0 * h1`` [m] and slope amplitude ``alpha0 pi h1 / lambda`` [rad]; in
     the 0.89 m deep tank the wave of that slope is ``H = slope * lambda_d / pi`` high.
@@ -300,7 +300,7 @@ def calibrate(motor_speed: float, *, ratio=REFLECTION_RATIO, phase_deg=PHASE_DEG
 def single_frequency_moment(motor_speed: float, amplitude_deg: float = 55.0) -> float:
     """Harmonic moment amplitude [1/s^2] at the principal wave frequency alone giving ``amplitude_deg`` of roll.
 
-    The rough check of issue 13 (about 13-15 1/s^2 at 4.8 rad/s for 55 deg), by bisection on the settled
+    The rough harmonic-balance check (about 13-15 1/s^2 at 4.8 rad/s for 55 deg), by bisection on the settled
     half range of the response.
     """
     from scipy.optimize import brentq

@@ -1,4 +1,4 @@
-"""Predicted barrier cases of the reference tank experiments with the calibrated excitation (issue 13).
+"""Predicted barrier cases of the reference tank experiments with the calibrated excitation.
 
 Nothing here is fitted to a barrier case: the excitation is the one :mod:`calibration` fitted to the
 no-barrier envelope, the model and the restitution laws are the paper's. Each case follows the tank's protocol
@@ -31,7 +31,7 @@ from shiproll.ensemble.regimes import CAPSIZE, CHAOTIC, MODULATED, PERIODIC_FREE
 import calibration as cal  # noqa: E402
 
 BARRIERS_DEG = (-40, -30, -20, -10)
-#: the restitution laws of SPEC 5: the tank average, the measured exponential law, and scatter around 0.73
+#: the restitution laws of the experiments: the tank average, the measured exponential law, and scatter around 0.73
 EXPONENTIAL = (-0.209, -0.0296)
 SCATTER, SEEDS = 0.05, (0, 1, 2, 3, 4)
 DT = 0.01            # output step of the records [s]
@@ -141,7 +141,7 @@ def window_of(rec):
 
 
 def regime_label(model, args, barrier, rec) -> tuple[str, dict]:
-    """The issue's vocabulary from :func:`shiproll.ensemble.regimes` on the settled motion."""
+    """The regime vocabulary of the experiments from :func:`shiproll.ensemble.regimes` on the settled motion."""
     if rec.failure:
         return f"failed: {rec.failure}", {}
     if not math.isnan(rec.capsize_time):

@@ -1,4 +1,4 @@
-"""Reproduce the reference tank experiments (issue 13): calibration, predicted barrier cases, figures, basin.
+"""Reproduce the reference tank experiments: calibration, predicted barrier cases, figures, basin.
 
     python examples/tank_experiments/reproduce.py -o tank-experiments-out
 

@@ -1,4 +1,4 @@
-"""Write the tank scenario files with the calibrated excitation (issue 13).
+"""Write the tank scenario files with the calibrated excitation.
 
 ``python examples/tank_experiments/scenarios.py`` calibrates both motor speeds (:mod:`calibration`) and
 writes
@@ -32,7 +32,7 @@ BARRIERS_DEG = (-40, -30, -20, -10)
 RUN_LENGTH = 60.0  # s, as the demo always ran
 
 TEMPLATE = """\
-# Tank set-up of the reference experiments (Grace, Ibrahim & Pilipchuk 2011, Part II; SPEC 5, issue 13): a ship
+# Tank set-up of the reference experiments (Grace, Ibrahim & Pilipchuk 2011, Part II): a ship
 # model rolling in waves from a flap wave maker{barrier_words}.
 # Units: rad, s; keys ending in _deg are in degrees.
 #

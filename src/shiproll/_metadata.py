@@ -72,7 +72,6 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "rao_amplitude": ("amplitude of the response per unit wave amplitude", "m/m (translations), rad/m (rotations)"),
     "rao_phase": ("phase of the response, cos(omega t + phase) against the wave elevation cos(omega t) at G", "rad"),
     "roll_rao_per_slope": ("roll amplitude over the wave slope amplitude k A", "rad/rad"),
-    "roll_amplitude": ("roll amplitude in the wave of the given amplitude", "rad"),
     "wave_amplitude": ("wave amplitude", "m"),
     "natural_frequency": ("undamped natural frequency of the coupled mode", "rad/s"),
     "mode_natural_period": ("undamped natural period of the coupled mode", "s"),

@@ -1,4 +1,4 @@
-"""The one-sided rigid barrier and coefficient-of-restitution laws (SPEC 5).
+"""The one-sided rigid barrier and coefficient-of-restitution laws.
 
 For developers
 --------------
@@ -46,7 +46,7 @@ class RestitutionLaw:
 
 @dataclass(frozen=True)
 class ConstantRestitution(RestitutionLaw):
-    """Constant coefficient of restitution ``e`` in [0, 1] (0.73 is the tank average of SPEC 5)."""
+    """Constant coefficient of restitution ``e`` in [0, 1] (0.73 is the average measured in the reference tank experiments)."""
 
     e: float
     velocity_dependent = False

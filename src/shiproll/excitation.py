@@ -1,4 +1,4 @@
-"""Roll excitation per unit inertia ``xi(t)`` (SPEC 4). Excitations add with ``+``.
+"""Roll excitation per unit inertia ``xi(t)``. Excitations add with ``+``.
 
 For developers
 --------------
@@ -149,7 +149,7 @@ class WaveComponent:
 
     @classmethod
     def from_motor_speed(cls, motor_speed, amplitude, phase=0.0):
-        """A flap wave maker at motor speed ``N_m`` [rad/s] makes waves at ``2 N_m`` (SPEC 4)."""
+        """A flap wave maker at motor speed ``N_m`` [rad/s] makes waves at ``2 N_m``."""
         return cls(amplitude, 2.0 * positive_float("motor_speed", motor_speed), phase)
 
     @property

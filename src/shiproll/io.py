@@ -1,7 +1,7 @@
 """Read measured or exported records (CSV with a header line) into :class:`xarray.Dataset`.
 
 Every check says in one sentence which file (and line) is wrong and how to fix it. Values come back in SI
-units, angles in radians (SPEC 2), on a ``time`` dimension with ``long_name`` and ``units`` on every variable.
+units, angles in radians, on a ``time`` dimension with ``long_name`` and ``units`` on every variable.
 """
 
 from __future__ import annotations

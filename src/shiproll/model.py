@@ -1,4 +1,4 @@
-"""The roll model per unit total inertia (SPEC 3): damping, dry friction and restoring.
+"""The roll model per unit total inertia: damping, dry friction and restoring.
 
     phi'' + 2 zeta omega_n phi' + a phi'|phi'| + b3 phi'^3 + M_f sgn(phi') + G(phi) = xi(t)
 """
@@ -172,7 +172,7 @@ class RollModel:
     # ------------------------------------------------------------------ constructors
     @classmethod
     def from_capsize_angle(cls, omega_n, capsize_angle, **damping) -> "RollModel":
-        """Quintic restoring that vanishes at the capsize angle and at the inverted position (SPEC 3).
+        """Quintic restoring that vanishes at the capsize angle and at the inverted position.
 
         ``omega_n^2 + c3 x + c5 x^2 = 0`` at ``x = capsize_angle^2`` and ``x = pi^2``.
 
@@ -254,7 +254,7 @@ class RollModel:
     @classmethod
     def from_hull(cls, hull, *, kg, kxx=None, inertia=None, speed=0.0, bilge_keels=None, amplitude=None,
                   **options) -> "RollModel":
-        """Build the model from a hull and its loading condition (SPEC 13).
+        """Build the model from a hull and its loading condition.
 
         Parameters
         ----------

@@ -140,7 +140,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
         Largest step [s].
     formulation : {"event", "ivanov", "zhuravlev"}
         ``"event"`` applies the impact law at located barrier crossings; ``"ivanov"`` integrates the
-        transformed system of SPEC 6 (constant ``e`` only); ``"zhuravlev"`` is its elastic case.
+        transformed system of Ivanov's non-smooth transformation (constant ``e`` only); ``"zhuravlev"`` is its elastic case.
     capsize_angle : None, float, (port, starboard) or False
         Capsize thresholds [rad]: None uses the angles of vanishing stability of the model, a float
         ``c`` means ``|phi| > c``, False disables capsize.

@@ -1,4 +1,4 @@
-"""Verification and validation of simulations after Stern et al. (2001), SPEC section 10.
+"""Verification and validation of simulations after Stern et al. (2001).
 
 Three solutions ``S1`` (fine), ``S2``, ``S3`` (coarse) with refinement ratio ``r`` give the convergence
 ratio ``R = (S2 - S1) / (S3 - S2)``: monotonic convergence (``0 < R < 1``) yields an observed order, a
@@ -156,7 +156,7 @@ def _percent(U: float, s1: float) -> float:
 
 
 def stern(s1, s2, s3, ratio, order=None, theoretical_order=None) -> SternResult:
-    """Convergence study of three solutions after Stern et al. (2001), SPEC section 10.
+    """Convergence study of three solutions after Stern et al. (2001).
 
     Parameters
     ----------
@@ -321,7 +321,7 @@ def time_step_study(run: Callable[[float], float], dt, ratio=2.0, theoretical_or
 
 
 def combine(*uncertainties) -> float:
-    """Numerical uncertainty ``U_SN = sqrt(U_I**2 + U_G**2 + U_T**2)`` (SPEC section 10).
+    """Numerical uncertainty ``U_SN = sqrt(U_I**2 + U_G**2 + U_T**2)``.
 
     Parameters
     ----------

@@ -232,7 +232,21 @@ class WaveMoment:
 
 
 @dataclass(frozen=True)
-class TankSlope(WaveMoment):
+class _Slope(WaveMoment):
+    """A wave-slope moment: ``alpha0`` [1], ``omega_n`` [rad/s] and ``g`` [m/s^2], checked on entry."""
+
+    alpha0: float = 1.0
+    omega_n: float = 1.0
+    g: float = G
+
+    def __post_init__(self):
+        object.__setattr__(self, "alpha0", finite_float("alpha0", self.alpha0))
+        object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
+        object.__setattr__(self, "g", positive_float("g", self.g))
+
+
+@dataclass(frozen=True)
+class TankSlope(_Slope):
     """The tank's wave-slope formula ``xi = alpha0 omega_n^2 / (2 g) h Omega^2 cos(Omega t + eps)``.
 
     Parameters
@@ -251,15 +265,7 @@ class TankSlope(WaveMoment):
     1.8
     """
 
-    alpha0: float = 1.0
-    omega_n: float = 1.0
-    g: float = G
     name = "the tank's wave-slope formula alpha0 omega_n^2 / (2 g) h Omega^2"
-
-    def __post_init__(self):
-        object.__setattr__(self, "alpha0", finite_float("alpha0", self.alpha0))
-        object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
-        object.__setattr__(self, "g", positive_float("g", self.g))
 
     @property
     def factor(self) -> float:
@@ -276,7 +282,7 @@ class TankSlope(WaveMoment):
 
 
 @dataclass(frozen=True)
-class TrueSlope(WaveMoment):
+class TrueSlope(_Slope):
     """``omega_n^2 alpha0`` times the true slope ``k a sin(omega t + eps)``, ``k = omega^2 / g`` (deep water).
 
     Parameters
@@ -295,15 +301,8 @@ class TrueSlope(WaveMoment):
     -3.6j
     """
 
-    alpha0: float = 1.0
-    omega_n: float = 1.0
-    g: float = G
     name = "the effective wave slope omega_n^2 alpha0 k a"
 
-    def __post_init__(self):
-        object.__setattr__(self, "alpha0", finite_float("alpha0", self.alpha0))
-        object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
-        object.__setattr__(self, "g", positive_float("g", self.g))
 
     def transfer(self, omega):
         return -1j * self.alpha0 * self.omega_n**2 * np.asarray(omega, dtype=float) ** 2 / self.g

@@ -1,4 +1,4 @@
-"""Analysis of a roll record, measured or simulated (SPEC 7).
+"""Analysis of a roll record, measured or simulated.
 
 Spectrum and Morlet scalogram, phase portrait, amplitude-velocity diagram, stroboscopic section, steady
 state, and impacts against a barrier found in a measured angle record. Every function takes plain arrays

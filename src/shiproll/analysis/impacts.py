@@ -1,4 +1,4 @@
-"""Impacts in a measured roll record: detection, one-sided velocities and restitution (SPEC 5, 7).
+"""Impacts in a measured roll record: detection, one-sided velocities and restitution.
 
 The velocity jumps at an impact, so the velocities just before and just after must each come from the
 samples on their own side only. A centred smoothing filter (Savitzky-Golay, moving average then gradient)

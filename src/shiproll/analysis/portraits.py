@@ -1,4 +1,4 @@
-"""Phase portrait, amplitude-velocity diagram and stroboscopic (Poincare) section of a roll record (SPEC 7)."""
+"""Phase portrait, amplitude-velocity diagram and stroboscopic (Poincare) section of a roll record."""
 
 from __future__ import annotations
 

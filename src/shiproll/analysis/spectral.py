@@ -1,4 +1,4 @@
-"""One-sided amplitude spectrum of a uniformly sampled record, with refined peak frequencies (SPEC 7)."""
+"""One-sided amplitude spectrum of a uniformly sampled record, with refined peak frequencies."""
 
 from __future__ import annotations
 
@@ -67,7 +67,7 @@ def _clear_of_leakage(amp, j: int, i: int) -> bool:
 def spectrum(t, x, n_peaks: int = 3, *, units: str | None = None, prominence="auto") -> xr.Dataset:
     """One-sided amplitude spectrum by FFT with the largest peaks, their frequency refined between bins.
 
-    The amplitude at zero frequency is ``|mean(x)|`` (the mean is kept, SPEC 7); at the other bins it is
+    The amplitude at zero frequency is ``|mean(x)|`` (the mean is kept); at the other bins it is
     ``2 |X_k| / N``, so a sine of amplitude ``A`` on a bin reads ``A``. Each peak (a local maximum of the
     spectrum, zero frequency excluded) is refined by maximising the discrete-time Fourier transform of the
     zero-mean record between its neighbouring bins, which is zero padding carried to the limit: the

@@ -1,4 +1,4 @@
-"""Steady-state detection: when the amplitude and mean over a forcing period stop changing (SPEC 7)."""
+"""Steady-state detection: when the amplitude and mean over a forcing period stop changing."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Morlet scalogram, the classic ``cwt(x, 1:128, 'morl')`` (SPEC 7), and the scale / pseudo-period relation."""
+"""Morlet scalogram, the classic ``cwt(x, 1:128, 'morl')``, and the scale / pseudo-period relation."""
 
 from __future__ import annotations
 

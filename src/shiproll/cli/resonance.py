@@ -1,4 +1,4 @@
-"""Command-line commands of the resonance laboratory: ``sweep``, ``herm`` and ``verify`` (SPEC sections 9, 10).
+"""Command-line commands of the resonance laboratory: ``sweep``, ``herm`` and ``verify``.
 
 Registered on the main ``shiproll`` app by :func:`register`. Errors are one sentence and exit with code 2.
 """

@@ -66,7 +66,7 @@ def sgisc(
                                            "> standard.toml"),
     speed: float = typer.Option(None, "--speed", help="service speed [m/s] (parametric roll)"),
     wave_height: float = typer.Option(None, "--wave-height", help="wave height of parametric-roll level 1 [m] (the "
-                                      "guideline's was not found; the task named 0.0167 L)"),
+                                      "guideline's was not found: give it)"),
     wave_length: float = typer.Option(None, "--wave-length", help="wave length of level 1 [m] (default: the ship length)"),
     r_pr: float = typer.Option(None, "--r-pr", help="standard R_PR of level 1 (not found in the sources: give it)"),
     cases: Path = typer.Option(None, "--cases", help="CSV of level 2 wave cases: wave_length,wave_height,weight"),

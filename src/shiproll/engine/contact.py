@@ -11,7 +11,7 @@ a switching point, so a rule fixed here is fixed everywhere:
 * :func:`scan_release` / :func:`release_time` — when a stick, a rest on the barrier or a closed-form
   chattering tail ends.
 
-Chattering (SPEC 5). After an impact with ``v+`` under a free force ``f = xi - G(phi_b)`` pressing into
+Chattering. After an impact with ``v+`` under a free force ``f = xi - G(phi_b)`` pressing into
 the barrier, the upward flight decelerates at ``|a_up| = M_f - f`` and the downward flight accelerates
 at ``|a_down| = -M_f - f``: the bounce rises ``v+^2 / (2 |a_up|)`` and the next impact comes at
 ``v+ sqrt(|a_down| / |a_up|)``. When a bounce would rise less than ``chatter_height``:

@@ -2,7 +2,7 @@
 
 One algorithm serves both formulations: ``form=0`` integrates ``(phi, phi')`` and applies the impact
 law at the barrier; ``form=1`` integrates Ivanov's transformed state ``(S, V)``, where crossing the
-barrier is a smooth change of branch (SPEC 6). In both, the set-valued terms (``sgn phi'`` in friction
+barrier is a smooth change of branch. In both, the set-valued terms (``sgn phi'`` in friction
 and quadratic damping, ``sgn S`` and ``sgn(SV)`` in the transform) are frozen on a branch inside a
 step and every branch change is located as an event, so each step sees a smooth right-hand side and
 keeps the full order of the scheme.

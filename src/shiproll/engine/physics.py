@@ -342,7 +342,7 @@ def rhs(form, t, y0, y1, br0, br1, p, kk, phib):
     """Right-hand side of the integrated system on a smooth branch.
 
     ``form`` 0: physical state ``(phi, phi')``, branch ``br0 = sgn(phi')``.
-    ``form`` 1: Ivanov's state ``(S, V)`` (SPEC 6) with ``br0 = sgn S``, ``br1 = sgn V`` and
+    ``form`` 1: Ivanov's state ``(S, V)`` with ``br0 = sgn S``, ``br1 = sgn V`` and
     ``kk = (1 - e)/(1 + e)``; ``phi = |S| + phi_b``.
     """
     if form == 0:

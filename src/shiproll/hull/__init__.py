@@ -1,4 +1,4 @@
-"""From hull to roll model (SPEC 13): hull geometry, hydrostatics, large-angle GZ, BEM radiation, scaling.
+"""From hull to roll model: hull geometry, hydrostatics, large-angle GZ, BEM radiation, scaling.
 
 >>> from shiproll.hull import Hull
 >>> h = Hull.box(length=10.0, beam=4.0, depth=3.0, draught=1.0)

@@ -1,4 +1,4 @@
-"""Roll radiation and wave excitation by Capytaine (SPEC 13): A44, B44 and F4 about G, cached to NetCDF.
+"""Roll radiation and wave excitation by Capytaine: A44, B44 and F4 about G, cached to NetCDF.
 
 Conventions: Capytaine's, ``exp(-i omega t)`` in time, unit wave amplitude, deep water. The wave heading is
 the direction the waves travel to, measured from +x (forward) towards +y (port): 0 following seas,
@@ -50,7 +50,7 @@ def default_threads() -> int:
 
 
 def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omega_max=None, water_depth=math.inf,
-         g=9.81):
+         g=G):
     """The immersed Capytaine body of the hull with rigid-body dofs about G, waterline at z = 0.
 
     Parameters
@@ -314,7 +314,7 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
     return ds
 
 
-def wavenumber(omega, g=9.81, water_depth=math.inf):
+def wavenumber(omega, g=G, water_depth=math.inf):
     """Wavenumber ``k`` [1/m] and group velocity ``c_g`` [m/s] of linear waves (finite depth where given)."""
     from .refine import wavelength
 

@@ -117,7 +117,7 @@ class Hull:
     @classmethod
     def from_sections(cls, table, *, depth=None, lpp=None, n_girth=24, n_freeboard=4, n_length=None, form="auto",
                       name="hull from sections") -> "Hull":
-        """Loft a closed hull through a table of stations (SPEC 13).
+        """Loft a closed hull through a table of stations.
 
         Parameters
         ----------
@@ -328,7 +328,7 @@ class Hull:
         return self._check_draught(draught)
 
     def hydrostatics(self, *, draught=None, displacement=None, kg=None, rho=1025.0, g=G):
-        """Upright hydrostatics at a draught or a displacement (SPEC 13).
+        """Upright hydrostatics at a draught or a displacement.
 
         Parameters
         ----------
@@ -393,7 +393,7 @@ class Hull:
         return ds
 
     def gz(self, phi=None, *, displacement=None, draught=None, kg, rho=1025.0, free_trim=False, lcg=None):
-        """Large-angle righting arm at constant displacement, free sinkage, trim held or free (SPEC 13).
+        """Large-angle righting arm at constant displacement, free sinkage, trim held or free.
 
         Parameters
         ----------

@@ -1,4 +1,4 @@
-"""Upright hydrostatics and large-angle GZ of a closed hull mesh (SPEC 13), exact on the polyhedron.
+"""Upright hydrostatics and large-angle GZ of a closed hull mesh, exact on the polyhedron.
 
 Hull axes: x forward, y to port, z up from the keel. A heel ``phi`` > 0 to starboard turns the upward
 normal of the waterplane, seen in hull axes, into ``n = (0, sin phi, cos phi)``. The submerged part is

@@ -15,13 +15,15 @@ import math
 
 import numpy as np
 
+from ..constants import G
+
 #: panels per shortest wavelength (Capytaine's ``minimal_computable_wavelength`` is 8 face radii)
 PANELS_PER_WAVELENGTH = 8.0
 #: panel radii per smallest wetted dimension (the draught or the half-beam)
 PANELS_PER_DIMENSION = 4.0
 
 
-def wavelength(omega, g=9.81, water_depth=math.inf) -> float:
+def wavelength(omega, g=G, water_depth=math.inf) -> float:
     """Length [m] of a linear gravity wave of frequency ``omega`` [rad/s] (finite depth where given).
 
     Examples
@@ -50,7 +52,7 @@ def face_radii(vertices, faces) -> np.ndarray:
     return np.linalg.norm(p - centre[:, None, :], axis=2).max(axis=1)
 
 
-def target_radius(*, omega_max=None, draught, beam, g=9.81, water_depth=math.inf) -> float:
+def target_radius(*, omega_max=None, draught, beam, g=G, water_depth=math.inf) -> float:
     """The largest panel radius [m] the BEM is given: the smaller of ``wavelength / 8`` at the highest
     frequency and ``min(draught, beam / 2) / 4``."""
     size = min(float(draught), 0.5 * float(beam)) / PANELS_PER_DIMENSION

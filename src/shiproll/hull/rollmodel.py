@@ -1,4 +1,4 @@
-"""The roll model of a hull (SPEC 13): inertia with A44 at the natural frequency, GZ restoring, damping.
+"""The roll model of a hull: inertia with A44 at the natural frequency, GZ restoring, damping.
 
 ``I_total = I_dry + A44(omega_n)`` and ``omega_n^2 = Delta g GM / I_total`` are solved together by fixed-point
 iteration on the BEM (one radiation solve per iterate, cached). Damping from Ikeda's component method
@@ -84,7 +84,7 @@ class HullRollModel:
     Attributes
     ----------
     model : RollModel
-        Per unit total inertia (SPEC 3), restoring from the GZ curve.
+        Per unit total inertia, restoring from the GZ curve.
     displacement : float
         Mass [kg]. ``draught`` [m], ``kg`` [m], ``gm`` [m].
     dry_inertia, added_inertia, total_inertia : float
@@ -158,7 +158,7 @@ class HullRollModel:
         >>> r.damping_at(0.0).zeta == r.model.zeta, r.damping_at(2.0).zeta > r.model.zeta
         (True, True)
         """
-        u = round(check_speed(speed, self.hull.length, self.options.get("g", 9.81)), 12)
+        u = round(check_speed(speed, self.hull.length, self.options.get("g", G)), 12)
         if u not in self._at_speed:
             if u == round(self.speed, 12):
                 d = SpeedDamping(u, self.linear_damping, self.quadratic_damping, self.model.zeta,
@@ -247,7 +247,7 @@ class HullRollModel:
 def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=None, speed=0.0, bilge_keels=None,
                amplitude=DEFAULT_AMPLITUDE, damping="ikeda", eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, lid=True,
                cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20, potential_flow=None) -> HullRollModel:
-    """Build the roll model of a hull (SPEC 13); see :meth:`shiproll.RollModel.from_hull` for the parameters.
+    """Build the roll model of a hull; see :meth:`shiproll.RollModel.from_hull` for the parameters.
 
     ``potential_flow``: a function with the signature of :func:`shiproll.hull.radiation` giving A44, B44 and F4
     (default :func:`~shiproll.hull.radiation`, roll alone with sway and heave held;
@@ -324,7 +324,7 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
 
 
 def ikeda_damping(hull, omega, amplitude, wave_damping, *, speed, kg, bilge_keels=None, eddy_variant=None, rho=1025.0,
-                  nu=1.14e-6, g=9.81):
+                  nu=1.14e-6, g=G):
     """Ikeda's components at one speed with a given wave damping, and their split ``(dataset, B1, B2)``.
 
     ``B1`` [N m s] and ``B2`` [N m s^2] fit ``B_e(phi_a) = B1 + (8 / (3 pi)) omega phi_a B2`` over the amplitudes

@@ -1,4 +1,4 @@
-"""Froude scaling between a model and its ship (SPEC 13).
+"""Froude scaling between a model and its ship.
 
 With the scale ``lambda`` (ship length / model length) and the densities of the two waters, a quantity of
 dimension ``M^a L^b T^c`` scales by ``(rho_s/rho_m)^a' lambda^(...)``: lengths ``lambda``, times

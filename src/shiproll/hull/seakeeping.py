@@ -25,6 +25,7 @@ import numpy as np
 
 from .._metadata import attrs
 from .._validation import nonnegative_float, positive_float
+from ..constants import G
 
 #: the six rigid-body dofs about G, in order
 DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
@@ -48,6 +49,17 @@ def check_dofs(dofs, name="dofs") -> tuple:
     if not out:
         raise ValueError(f"{name} is empty; keep at least one of {', '.join(DOFS)} free")
     return tuple(d for d in DOFS if d in out)
+
+
+def _free_system(hydro, free, mass, stiffness, springs, dampers):
+    """The free dofs' ``A``, ``B`` (omega, dof, dof), ``F`` (omega, heading, dof) from the BEM and ``M``, ``C``
+    (stiffness plus springs), ``D`` (dampers) as matrices over them."""
+    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
+    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    F = hydro.excitation_force.sel(influenced_dof=list(free)).transpose("omega", "wave_heading", "influenced_dof").values
+    C = _matrix(stiffness, free, "stiffness") + _matrix(springs, free, "springs")
+    return A, B, F, _matrix(mass, free, "mass"), C, _matrix(dampers, free, "dampers")
 
 
 def _matrix(values, dofs, name):
@@ -81,7 +93,7 @@ def _dof_array(mat, dofs, name):
 
 # ---------------------------------------------------------------------------------------------- potential flow
 def hydrodynamics(hull, omegas, *, kg, draught=None, heading=math.pi / 2, dofs=DOFS, lid=True, rho=1025.0,
-                  g=9.81, water_depth=math.inf, refine=False, cache=True, cache_dir=None, n_threads=None,
+                  g=G, water_depth=math.inf, refine=False, cache=True, cache_dir=None, n_threads=None,
                   progress=True):
     """Added mass, radiation damping and wave excitation of the hull's rigid-body dofs about G (Capytaine).
 
@@ -210,7 +222,7 @@ def mass_matrix(displacement, *, kxx, kyy=None, kzz=None, dofs=DOFS):
     return _dof_array(np.diag(diag), dofs, "mass_matrix")
 
 
-def hydrostatic_stiffness(hull, *, kg, draught=None, rho=1025.0, g=9.81, dofs=DOFS):
+def hydrostatic_stiffness(hull, *, kg, draught=None, rho=1025.0, g=G, dofs=DOFS):
     """Linear hydrostatic restoring matrix about G from the hull's exact waterplane and volume integrals.
 
     With ``x`` measured from G, the waterplane integrals ``S_y = int y dA``, ``S_x = int x dA``, ``I_xx = int x^2``,
@@ -260,7 +272,7 @@ def hydrostatic_stiffness(hull, *, kg, draught=None, rho=1025.0, g=9.81, dofs=DO
 
 # ---------------------------------------------------------------------------------------------- motions
 def viscous_roll_damping(hull, *, kg, speed=0.0, bilge_keels=None, eddy_variant=None, rho=1025.0, nu=1.14e-6,
-                         g=9.81, scale=1.0):
+                         g=G, scale=1.0):
     """Ikeda's viscous roll damping (friction, eddy, lift, bilge keels; no wave part) as ``f(omega, phi_a)`` [N m s].
 
     The wave part is left out: the radiation damping of the boundary-element solver carries it. ``scale``
@@ -338,14 +350,8 @@ def solve_motions(hydro, mass, stiffness, *, free=None, springs=None, dampers=No
     heads = hydro.wave_heading.values
     if heads.size == 0:
         raise ValueError("the coefficients hold no wave heading; solve hydrodynamics with heading=...")
-    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
-    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    F = hydro.excitation_force.sel(influenced_dof=list(free)).transpose("omega", "wave_heading", "influenced_dof").values
-    M = _matrix(mass, free, "mass")
-    C = _matrix(stiffness, free, "stiffness") + _matrix(springs, free, "springs")
-    D = _matrix(dampers, free, "dampers")
-    k, _ = wavenumber(omegas, float(hydro.attrs.get("g", 9.81)), _depth(hydro))
+    A, B, F, M, C, D = _free_system(hydro, free, mass, stiffness, springs, dampers)
+    k, _ = wavenumber(omegas, float(hydro.attrs.get("g", G)), _depth(hydro))
     if wave_amplitude is None:
         amp = DEFAULT_WAVE_SLOPE / k
     else:
@@ -414,7 +420,7 @@ def solve_motions(hydro, mass, stiffness, *, free=None, springs=None, dampers=No
 
 def raos(hull, omegas, *, kg, kxx, kyy=None, kzz=None, draught=None, displacement=None, heading=math.pi / 2,
          free=BEAM_SEA_DOFS, springs=None, dampers=None, wave_amplitude=None, damping="ikeda", bilge_keels=None,
-         eddy_variant=None, rho=1025.0, g=9.81, nu=1.14e-6, water_depth=math.inf, lid=True, refine=False, cache=True,
+         eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, water_depth=math.inf, lid=True, refine=False, cache=True,
          cache_dir=None, n_threads=None, progress=True):
     """Response amplitude operators of the hull in regular waves, from the hull and its loading condition.
 
@@ -591,13 +597,7 @@ def effective_roll(hydro, mass, stiffness, *, free=None, springs=None, dampers=N
     free = all_dofs if free is None else check_dofs(free, "free")
     if "roll" not in free:
         raise ValueError("the effective roll model needs roll among the free dofs")
-    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
-    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    F = hydro.excitation_force.sel(influenced_dof=list(free)).transpose("omega", "wave_heading", "influenced_dof").values
-    M = _matrix(mass, free, "mass")
-    K = _matrix(stiffness, free, "stiffness") + _matrix(springs, free, "springs")
-    D = _matrix(dampers, free, "dampers")
+    A, B, F, M, K, D = _free_system(hydro, free, mass, stiffness, springs, dampers)
     r = free.index("roll")
     o = [i for i in range(len(free)) if i != r]
     omegas = hydro.omega.values
@@ -624,7 +624,7 @@ def effective_roll(hydro, mass, stiffness, *, free=None, springs=None, dampers=N
         attrs=dict(hydro.attrs, free_dofs=" ".join(free)))
 
 
-def coupled_radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=9.81,
+def coupled_radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=G,
                       excitation=True, cache=True, cache_dir=None, progress=True, free=BEAM_SEA_DOFS, springs=None,
                       dampers=None, kyy=None, kzz=None, water_depth=math.inf, refine=False):
     """:func:`shiproll.hull.radiation`'s Dataset with the coupling to the other free dofs folded into roll.

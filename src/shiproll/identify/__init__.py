@@ -1,4 +1,4 @@
-"""Identification of the roll model from tests (SPEC 8), each returning a fit result in the style of lmfit.
+"""Identification of the roll model from tests, each returning a fit result in the style of lmfit.
 
 * :func:`roll_decay` - free decay: release, offset, natural frequency, equivalent damping against amplitude,
   linear / quadratic / cubic / Coulomb parts, then a full simulation fit; ``.model`` is ready to simulate.
@@ -7,7 +7,7 @@
 * :func:`restoring_from_capsize`, :func:`restoring_from_gz` - restoring from a capsize angle or a GZ table.
 * :func:`wave_components` - frequency, amplitude, phase of the main components of a wave-gauge record;
   ``.excitation()`` gives the :class:`~shiproll.WaveExcitation`.
-* :func:`restitution` - the exponential law of SPEC 5 fitted to impacts; ``.law``, ``.random_law(seed)``.
+* :func:`restitution` - the exponential restitution law fitted to impacts; ``.law``, ``.random_law(seed)``.
 * :func:`forced` - chosen coefficients fitted between simulated and measured forced roll.
 * :func:`compare` - time-domain, peak-envelope, period and spectral errors of a prediction; ``.plot()``.
 * :func:`response_curve` - an equivalent 1-DOF model fitted to a resonance response curve (the same function

@@ -1,4 +1,4 @@
-"""Free-decay identification (SPEC 8): release, offset, damped period, equivalent damping, simulation fit."""
+"""Free-decay identification: release, offset, damped period, equivalent damping, simulation fit."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Forced roll (SPEC 8): chosen coefficients fitted between simulated roll under the identified waves and the record."""
+"""Forced roll: chosen coefficients fitted between simulated roll under the identified waves and the record."""
 
 from __future__ import annotations
 

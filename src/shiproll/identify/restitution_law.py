@@ -1,4 +1,4 @@
-"""Coefficient of restitution from impacts (SPEC 5, 8): the exponential law, the mean and the scatter."""
+"""Coefficient of restitution from impacts: the exponential law, the mean and the scatter."""
 
 from __future__ import annotations
 

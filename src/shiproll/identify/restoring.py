@@ -1,4 +1,4 @@
-"""Restoring from a measured capsize angle or from a GZ table (SPEC 3 and 8), with standard errors."""
+"""Restoring from a measured capsize angle or from a GZ table, with standard errors."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Wave components of a wave-gauge record (SPEC 8): FFT peaks refined by nonlinear least squares."""
+"""Wave components of a wave-gauge record: FFT peaks refined by nonlinear least squares."""
 
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ class WaveFit(FitResult):
     best_fit: np.ndarray = field(repr=False)
 
     def excitation(self, alpha0: float = 1.0, omega_n: float | None = None, g: float = G) -> WaveExcitation:
-        """The roll excitation of these waves by the slope model of SPEC 4 (see :class:`~shiproll.WaveExcitation`).
+        """The roll excitation of these waves by the tank's wave-slope model (see :class:`~shiproll.WaveExcitation`).
 
         Parameters
         ----------

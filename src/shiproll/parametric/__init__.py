@@ -1,4 +1,4 @@
-"""Parametric roll in longitudinal waves (issue 10, item 3).
+"""Parametric roll in longitudinal waves.
 
 * :func:`mathieu_chart` (:mod:`~shiproll.parametric.mathieu`): Floquet stability chart of the linearised,
   damped Mathieu equation over ``(omega_e / omega_n, h)``;

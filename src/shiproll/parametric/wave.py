@@ -1,4 +1,4 @@
-"""GZ and GM of a hull balanced in a longitudinal regular wave, against the crest position (issue 10).
+"""GZ and GM of a hull balanced in a longitudinal regular wave, against the crest position.
 
 The wave ``eta = (H / 2) cos(2 pi (X - x_c) / lambda)`` runs along the ship (head or following seas; the
 hydrostatics are quasi-static: hydrostatic pressure up to the wave surface, without the Smith effect, the

@@ -1,4 +1,4 @@
-"""Resonance under a harmonic roll moment: the HERM technique of numerical and physical tanks (SPEC section 9).
+"""Resonance under a harmonic roll moment: the HERM technique of numerical and physical tanks.
 
 Two layers:
 

@@ -3,7 +3,7 @@
 :func:`run_to_steady` integrates whole forcing cycles in blocks, starting at forcing phase 0 (so that every
 block, and every frequency of a sweep, starts where the moment is zero and rising), until the amplitude and the
 mean of consecutive cycles agree within a tolerance, or a cap on cycles is reached. :func:`analyse` turns the
-last cycles into the HERM quantities of SPEC section 9 with the signal primitives of
+last cycles into the HERM quantities with the signal primitives of
 :mod:`shiproll.resonance.harmonic`. Failures are returned as data (a status and a reason), never raised.
 """
 

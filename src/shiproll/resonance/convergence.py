@@ -1,4 +1,4 @@
-"""Time-step study of the package's own integrator (SPEC section 10) on any simulated quantity.
+"""Time-step study of the package's own integrator on any simulated quantity.
 
 :func:`integrator_order_study` runs :func:`shiproll.simulate` with ``fixed_step=dt``, ``dt * r`` and
 ``dt * r**2`` (fixed steps without error control; the Dormand-Prince scheme is of order 5) and passes the three

@@ -1,4 +1,4 @@
-"""Signal primitives of the HERM analysis (SPEC section 9) for any record, simulated or measured.
+"""Signal primitives of the HERM analysis for any record, simulated or measured.
 
 Phases are radians; the phase lags returned by :func:`phase_shift`, :func:`phase_difference` and
 :func:`peak_lag` are degrees in ``[0, 360)``, as their names in the HERM dataset say (units ``"deg"``).
@@ -109,7 +109,7 @@ def phase_shift(t, moment, roll, omega) -> float:
     """Phase shift [deg] in ``[0, 360)``: the lag of roll behind the moment from their fundamental fits.
 
     For a linear oscillator it is ``atan2(B omega, C - I omega**2)``: near 90 deg at resonance, below 90 under
-    resonance and above 90 over resonance (SPEC section 9).
+    resonance and above 90 over resonance.
 
     Parameters
     ----------
@@ -130,7 +130,7 @@ def phase_shift(t, moment, roll, omega) -> float:
 def phase_difference(t, roll, acceleration, omega) -> float:
     """Phase difference [deg] in ``[0, 360)``: the lag of roll acceleration behind roll angle (fundamental fits).
 
-    It is 180 deg for a pure harmonic, where ``acceleration = -omega**2 roll`` (SPEC section 9); nonlinear
+    It is 180 deg for a pure harmonic, where ``acceleration = -omega**2 roll``; nonlinear
     restoring or impacts move it away from 180.
 
     Parameters
@@ -241,7 +241,7 @@ def peak_lag(t, a, b, omega) -> float:
 
 
 def inertia_at_peaks(t, moment, restoring, acceleration, roll, omega=None) -> PeakInertia:
-    """Total roll inertia at the roll extremes: ``I_tot = (M(t_p) - C(phi_p)) / phi''(t_p)`` (SPEC section 9).
+    """Total roll inertia at the roll extremes: ``I_tot = (M(t_p) - C(phi_p)) / phi''(t_p)``.
 
     At a roll maximum or minimum the velocity, and with it the damping moment, vanishes. Extremes are located
     by :func:`peaks` (both maxima and minima are used) and every signal is interpolated there with the same

@@ -1,4 +1,4 @@
-"""HERM quantities (SPEC section 9) from an external record: CFD output or a tank measurement.
+"""HERM quantities from an external record: CFD output or a tank measurement.
 
 :func:`herm_record` takes sampled arrays, :func:`read_herm_csv` reads them from a CSV file first. Both report
 over the last ``cycles`` forcing cycles and return an :class:`xarray.Dataset` of scalars with ``omega`` as a
@@ -78,7 +78,7 @@ def _scalar(name: str, value: float, **extra) -> xr.DataArray:
 
 
 def herm_record(t, moment, roll, omega=None, acceleration=None, restoring=None, cycles=4) -> xr.Dataset:
-    """HERM quantities of a record over its last ``cycles`` forcing cycles (SPEC section 9).
+    """HERM quantities of a record over its last ``cycles`` forcing cycles.
 
     Parameters
     ----------

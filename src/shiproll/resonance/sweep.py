@@ -1,4 +1,4 @@
-"""``herm_sweep``: the harmonic excited roll motion (HERM) technique on the package's own model (SPEC section 9).
+"""``herm_sweep``: the harmonic excited roll motion (HERM) technique on the package's own model.
 
 How a sweep runs
 ----------------
@@ -94,7 +94,7 @@ def _one_sweep(model, w_order, m0, scale, y0, opts, trace_idx, cycles):
 def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, *, y0=(0.0, 0.0),
                samples_per_cycle=200, steady_rtol=1e-6, steady_atol=1e-10, max_cycles=400, rtol=1e-10,
                atol=1e-12, barrier=None, capsize_angle=None, trace_omegas=None, hysteresis_rtol=0.01) -> xr.Dataset:
-    """Frequency sweep of a harmonic roll moment, each frequency run to steady state (SPEC section 9).
+    """Frequency sweep of a harmonic roll moment, each frequency run to steady state.
 
     Parameters
     ----------

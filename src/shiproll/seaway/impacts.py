@@ -1,4 +1,4 @@
-"""Impacts against a barrier (an ice floe, a fender) in irregular seas (issue 10, item 5).
+"""Impacts against a barrier (an ice floe, a fender) in irregular seas.
 
 Each realisation is simulated by :func:`shiproll.simulate` (events located exactly, chattering and
 sticking handled by the engine) with its own seeded wave phases and, for a

@@ -1,4 +1,4 @@
-"""Many realisations of a ship in a seaway, integrated together by the ensemble engine (issue 10, item 1).
+"""Many realisations of a ship in a seaway, integrated together by the ensemble engine.
 
 Each realisation is one system of :func:`shiproll.ensemble.run_systems` (its own wave and gust phases),
 sampled every ``sample_dt``: the lockstep RK4 kernel steps them on all cores, with the roll moment

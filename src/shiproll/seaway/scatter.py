@@ -1,4 +1,4 @@
-"""A wave scatter diagram: sea states (Hs, Tz) with their probabilities of occurrence (issue 10, item 2).
+"""A wave scatter diagram: sea states (Hs, Tz) with their probabilities of occurrence.
 
 The long-term probability of an event within the exposure is ``sum_c p_c P_c`` over the cells ``c``
 of the diagram (the short-term probabilities ``P_c`` from :func:`shiproll.seaway.exceedance`), the

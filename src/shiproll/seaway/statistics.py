@@ -1,4 +1,4 @@
-"""Exceedance and capsize statistics from realisations (issue 10, item 2).
+"""Exceedance and capsize statistics from realisations.
 
 For each event (``|roll| >= angle``, and capsize) over ``n`` realisations of exposure ``T``:
 

@@ -1,4 +1,4 @@
-"""Steady and gusty wind heeling moment from a lateral area, its lever and a wind speed (issue 10, item 1).
+"""Steady and gusty wind heeling moment from a lateral area, its lever and a wind speed.
 
 Steady part ``M_w = 0.5 rho_air C_m A Z U^2`` [N m]; gusts ``u(t)`` from the **Davenport (1961)**
 spectrum of the longitudinal wind speed,

@@ -1,4 +1,4 @@
-"""Second-generation intact stability criteria (issue 10, item 4): parametric roll, levels 1 and 2.
+"""Second-generation intact stability criteria: parametric roll, levels 1 and 2.
 
 The interim guidelines (MSC.1/Circ.1627, explanatory notes MSC.1/Circ.1652) define the procedures; their
 formulas, constants and tables were not found in the sources available when this was written
@@ -31,7 +31,7 @@ Where the guidelines' own items were not found, the IS Code weather criterion st
 and the seaway statistics of :mod:`shiproll.seaway` give dead-ship level 2.
 """
 
-from .guideline import FOUND, NOT_FOUND, TASK_BRIEF
+from .guideline import FOUND, NOT_FOUND
 from .wave_cases import WaveCases
 from .result import Assessment, CriterionResult
 from .parametric_level1 import parametric_level1
@@ -42,6 +42,6 @@ from .dead_ship_level2 import dead_ship_level2, dead_ship_roll_model
 from .assess import assess_dead_ship, assess_parametric_roll
 from .standard import Standard, template_path
 
-__all__ = ["Assessment", "CriterionResult", "FOUND", "NOT_FOUND", "Standard", "TASK_BRIEF", "template_path", "WaveCases", "assess_dead_ship",
+__all__ = ["Assessment", "CriterionResult", "FOUND", "NOT_FOUND", "Standard", "template_path", "WaveCases", "assess_dead_ship",
            "assess_parametric_roll", "dead_ship_level1", "dead_ship_level2", "dead_ship_roll_model",
            "parametric_level1", "parametric_level2_check1", "parametric_level2_check2", "weather_criterion"]

@@ -7,9 +7,6 @@ roll-back formula (46 CFR 28.575); the formulas, constants and tables of the par
 of dead-ship levels 1 and 2, and the factor tables of the weather criterion did not
 (:data:`NOT_FOUND`). The procedures of :mod:`shiproll.sgisc` therefore take every such number as an argument
 and name each one that is missing in their report as ``not found: ...``, instead of inventing it.
-
-:data:`TASK_BRIEF` holds the numbers the task that asked for this package named, unverified: they are there
-so that a user can see where they came from, and nothing in the package uses them unless passed.
 """
 
 from __future__ import annotations
@@ -84,14 +81,6 @@ NOT_FOUND: dict[str, str] = {
                                "Clopper-Pearson interval"),
     "dead_ship_level2_scatter": "the wave scatter diagram of dead-ship level 2 and its weights W_i; pass diagram=",
     "r_ds0": "the dead-ship level 2 standard R_DS0; pass r_ds0=",
-}
-
-TASK_BRIEF: dict[str, object] = {
-    # named in the task (issue 10, item 4, brief of the helper that wrote this package), NOT verified
-    "level1_wave_length_over_L": 1.0,
-    "level1_wave_height_over_L": 0.0167,
-    "r_pr0": 0.06,
-    "roll_limit_check2_deg": 25.0,
 }
 
 

@@ -59,7 +59,7 @@ def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_
     kg : float
         Height of G above the keel [m].
     wave_height : float
-        Wave height ``H`` [m] (the guideline's value was not found; the task named ``0.0167 L``).
+        Wave height ``H`` [m] (the guideline's value was not found: give it).
     wave_length : float, optional
         Wave length [m]; default the ship length ``L``.
     speed : float, optional

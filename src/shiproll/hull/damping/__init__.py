@@ -1,4 +1,4 @@
-"""Viscous roll damping by Ikeda's component method (SPEC section 13).
+"""Viscous roll damping by Ikeda's component method.
 
 ``ikeda(hull, omega, phi_a, kg=...)`` returns the equivalent linear roll damping ``B44`` [N m s] and its
 components (friction, eddy making, lift, wave, bilge keels) over the roll amplitude; ``ikeda_simplified`` is
