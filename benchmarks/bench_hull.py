@@ -10,7 +10,7 @@
    fixed point for A44(omega_n), damping (Ikeda when ``shiproll.hull.damping`` is present, else BEM).
 
 ``--girth`` prints instead the KVLCC2 model's roll model against the BEM panels per half-section (12, 24, 48;
-volume, GM, omega_n and Ikeda's components at 5 deg, 0 and 15.5 kn), the table of the README.
+volume, GM, omega_n and Ikeda's components at 5 deg, 0 and 15.5 kn), the table of the user guide's hull page.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def kvlcc2(scale=1.0, **kw):
 
 
 def girth_rows(girths=(12, 24, 48), scale=68.0, cache_dir=None):
-    """The KVLCC2 model's roll model against ``n_girth``: one dict a mesh (the README's table)."""
+    """The KVLCC2 model's roll model against ``n_girth``: one dict a mesh (the hull page's table)."""
     import warnings
 
     from shiproll.hull import froude_scale

@@ -77,7 +77,7 @@ def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):
 
 
 def text(hull_model, out) -> str:
-    """The printout: the roll model, then every report and the values missing, once (what the README shows)."""
+    """The printout: the roll model, then every report and the values missing, once (what the user guide's SGISC page shows)."""
     m = hull_model.model
     fast = hull_model.damping_at(15.5 * KNOT)
     parts = [f"KVLCC2 roll model from the hull: omega_n {m.omega_n:.4f} rad/s, zeta {m.zeta:.5f}, quadratic damping "

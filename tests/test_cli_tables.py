@@ -87,8 +87,10 @@ def test_help_texts_and_readme_say_the_thing_not_an_internal_spec_number():
 
     walk(get_command(app), ["shiproll"])
     assert not found, found
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    assert not re.search(r"SPEC\s*\d", readme)
+    from _docs import pages
+
+    for p in pages():
+        assert not re.search(r"SPEC\s*\d", p.read_text()), p
 
 
 def test_a_cold_engine_is_announced(tmp_path, monkeypatch):

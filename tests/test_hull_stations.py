@@ -159,7 +159,9 @@ def test_a_mesh_cut_has_the_stations_it_was_lofted_through(tmp_path):
 
 
 def readme_girth_table():
-    text = (ROOT / "README.md").read_text()
+    from _docs import page
+
+    text = page("guide/hull.md")
     rows = {}
     for line in text.split("| n_girth | BEM panels |")[1].splitlines()[2:]:
         if not line.startswith("|"):

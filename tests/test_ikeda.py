@@ -457,8 +457,9 @@ def test_strip_damping_against_capytaine_on_a_long_box():
 
 
 def readme_section():
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
-    return text.split("## Viscous roll damping (Ikeda)")[1].split("\n## ")[0]
+    from _docs import page
+
+    return page("guide/damping.md")
 
 
 def test_readme_cylinder_table_is_what_the_code_computes():

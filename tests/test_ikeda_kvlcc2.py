@@ -31,7 +31,9 @@ def load_example():
 
 
 def ikeda_section() -> str:
-    return README.read_text().split("## Viscous roll damping (Ikeda)")[1].split("\n## ")[0]
+    from _docs import page
+
+    return page("guide/damping.md")
 
 
 def readme_number_text(pattern: str) -> str:

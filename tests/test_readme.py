@@ -7,8 +7,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from _docs import pages
+
 README = Path(__file__).resolve().parents[1] / "README.md"
-BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+# every Python block of the README and of the documentation's pages, each once
+BLOCKS = list(dict.fromkeys(b for p in pages() for b in re.findall(r"```python\n(.*?)```", p.read_text(), flags=re.S)))
 
 
 def _block0(ns):  # the tank case against a floe: impacts with time, angle, velocities; a Dataset with units

@@ -19,7 +19,9 @@ def _example():
 
 
 def _readme_block() -> str:
-    text = (ROOT / "README.md").read_text()
+    from _docs import page
+
+    text = page("guide/sgisc.md")
     block = re.search(r"<summary>the five reports</summary>\n\n```text\n(.*?)```", text, flags=re.S)
     assert block, "the README's KVLCC2 reports block is missing"
     return block.group(1).rstrip("\n")

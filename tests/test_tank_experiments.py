@@ -154,5 +154,6 @@ def test_calibrated_barrier_case_capsizes_to_starboard(calibration, predictions)
 def test_readme_prediction_table_is_what_the_example_prints(calibration, predictions):
     fits = {s: calibration.calibrate(s) for s in sorted(calibration.ENVELOPE_DEG)}
     text = predictions.table(predictions.predict(fits, progress=None))
-    readme = (ROOT / "README.md").read_text()
-    assert text in readme
+    from _docs import page
+
+    assert text in page("guide/tank-experiments.md")

@@ -6,7 +6,7 @@ writes into the output folder
 
 * ``calibration.md`` - the fitted excitation per motor speed with standard errors and what it stands for;
 * ``prediction_table.md`` - the predicted barrier cases (-40, -30, -20, -10 deg; e = 0.73, the exponential
-  law, random e) at both motor speeds, the table of the README; ``below_margin_table.md`` - the same cases at
+  law, random e) at both motor speeds, the table of the user guide; ``below_margin_table.md`` - the same cases at
   ``BELOW_MARGIN`` of the calibrated moment, where every case survives (the regimes the model has there);
 * ``no_barrier_<speed>.png`` - the calibrated free response: time history, FFT, phase portrait, scalogram;
 * ``barrier_<speed>_<law>[_<scale>].png`` - the paper's figure set per barrier angle (rows): time history,

@@ -45,7 +45,7 @@ TEMPLATE = """\
 # principal wave, {ratio:g} times its amplitude, at {phase:g} deg.
 # With alpha0 = 1 this moment is a wave of slope {slope:.1f} deg, {height:.2f} m high in the {depth:g} m deep tank
 # (steepness {steep:.3f}; waves break near {limit:.3f}): no tank wave is that steep, so alpha0 >= {a_break:.2f} even
-# for a breaking wave (see the README, "Reproducing the reference tank experiments").
+# for a breaking wave (see the user guide, "Reproducing the reference tank experiments").
 # The run starts on the settled response at a starboard turning point (the waves built up over {ramp} beats).
 name = "{name}"
 description = "omega_n 4.2 rad/s, zeta 0.14, a 0.05, M_f 0.84 1/s^2, capsize at 82 deg{e_words}; waves at {w1:g} rad/s (wave maker at {speed:g} rad/s) plus a reflected component at {w2:g} rad/s, calibrated excitation"

@@ -1,0 +1,31 @@
+"""Sphinx configuration of the shiproll documentation (MyST Markdown pages, numpydoc API)."""
+
+from __future__ import annotations
+
+import shiproll
+
+project = "shiproll"
+author = "shiproll developers"
+release = version = shiproll.__version__
+
+extensions = [
+    "myst_parser",
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+]
+source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
+myst_enable_extensions = ["dollarmath"]
+myst_heading_anchors = 3
+exclude_patterns = ["_build"]
+suppress_warnings = ["myst.xref_missing"]  # links to files of the repository (data, examples) outside the site
+
+autosummary_generate = True
+autodoc_default_options = {"members": True, "inherited-members": False}
+numpydoc_show_class_members = False
+numpydoc_validation_checks = set()
+
+html_theme = "pydata_sphinx_theme"
+html_title = f"shiproll {version}"
+html_theme_options = {"navigation_depth": 2, "show_toc_level": 2}
