@@ -216,19 +216,17 @@ def lewis_is_fair(beam, draught, sigma, n=64) -> bool:
     return bool(inside and np.all(np.diff(y) >= -1e-12 * beam) and np.all(np.diff(depth) <= 1e-12 * draught))
 
 
-def rounded_contour(beam, draught, radius, n=32, *, corners=True):
+def rounded_contour(beam, draught, radius, n=32):
     """Half-section of a rounded rectangle (flat bottom, vertical side, bilge radius ``r``), keel to waterline.
 
-    ``n + 1`` points spread evenly by arc length over bottom, bilge and side, on the exact curve; with
-    ``corners=True`` the two ends of the bilge arc are added as nodes (then up to ``n + 3`` points).
+    ``n + 1`` points spread evenly by arc length over bottom, bilge and side, on the exact curve (the
+    strip computations' contour; a mesh takes :func:`rounded_panels`).
     """
     b = 0.5 * beam
     r = min(max(radius, 0.0), b, draught)
     lb, la, ls = b - r, 0.5 * math.pi * r, draught - r
     total = lb + la + ls
     s = np.linspace(0.0, total, n + 1)
-    if corners:
-        s = np.unique(np.concatenate([s, [lb, lb + la]]))
     y = np.empty_like(s)
     depth = np.empty_like(s)
     bottom = s <= lb
@@ -390,7 +388,7 @@ def section_contour(beam, draught, area, radius=math.nan, *, form="auto", n=32, 
     fits = math.isfinite(radius) and 0 <= radius <= min(0.5 * beam, draught)
 
     def rounded(r):
-        y, d = rounded_panels(beam, draught, r, n) if resample else rounded_contour(beam, draught, r, n, corners=False)
+        y, d = rounded_panels(beam, draught, r, n) if resample else rounded_contour(beam, draught, r, n)
         return y, d, "rounded", r
 
     def lewis():
