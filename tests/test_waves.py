@@ -247,3 +247,33 @@ def test_dead_ship_level2_takes_the_wave_and_gust_counts():
     assert given.dataset.attrs["n_components"] == 16 and given.dataset.attrs["gust_components"] == 24
     default = dead_ship_level2(sr.RollModel(1.0, zeta=0.1), d, **opts)
     assert default.dataset.attrs["gust_components"] == "converged"
+
+
+# ------------------------------------------------------------------ a sweep in regular waves through F4
+def test_the_sweep_command_drives_regular_waves_through_the_hulls_f4(tmp_path):
+    """A linear model swept in regular waves: the steady amplitude is a |F4 / I_total| |H_roll| at each
+    frequency, with F4 interpolated from the scenario's table."""
+    import xarray as xr
+
+    p = _scenario(tmp_path)
+    out = CliRunner().invoke(app, ["sweep", str(p), "--omega", "0.8,1.0,1.3", "--wave-amplitude", "0.5",
+                                   "--direction", "up", "-o", str(tmp_path / "s")])
+    assert out.exit_code == 0, out.output
+    assert "moment: regular beam waves through the hull's F4 / I_total" in " ".join(out.output.split())
+    ds = xr.open_dataset(tmp_path / "s" / "sweep.nc")
+    w = ds.omega.values
+    f4 = np.interp(w, F4_OMEGA, _f4(F4_OMEGA).real) + 1j * np.interp(w, F4_OMEGA, _f4(F4_OMEGA).imag)
+    m0 = 0.5 * np.abs(f4) / 2.0e5
+    np.testing.assert_allclose(ds.moment_amplitude.values, m0, rtol=1e-6)
+    amp = m0 / np.sqrt((1.0 - w**2) ** 2 + (2 * 0.05 * w) ** 2)
+    np.testing.assert_allclose(ds.roll_amplitude.values, amp, rtol=1e-5)
+    assert float(ds.wave_amplitude) == 0.5 and ds.wave_amplitude.attrs["units"] == "m"
+    # one of --moment and --wave-amplitude; waves need the table
+    both = CliRunner().invoke(app, ["sweep", str(p), "--omega", "1.0", "--moment", "0.01", "--wave-amplitude", "0.5"])
+    assert both.exit_code == 2 and "one of them" in both.output
+    plain = tmp_path / "plain.toml"
+    plain.write_text('[model]\nomega_n = 1.0\nzeta = 0.05\n[simulation]\nt_end = 1.0\n')
+    none = CliRunner().invoke(app, ["sweep", str(plain), "--omega", "1.0", "--wave-amplitude", "0.5"])
+    assert none.exit_code == 2 and "carries no hull F4" in " ".join(none.output.split())
+    given = CliRunner().invoke(app, ["sweep", str(p), "--omega", "1.0", "--moment", "0.01", "-o", str(tmp_path / "m")])
+    assert given.exit_code == 0 and "the hull's F4 is not used" in " ".join(given.output.split())

@@ -43,8 +43,11 @@ def parse_omegas(text: str) -> np.ndarray:
 def sweep(
     scenario: Path = typer.Argument(..., help="scenario TOML file; its [model] is swept"),
     omega: str = typer.Option(..., "--omega", help=f"frequencies [rad/s]: {RANGE_HELP}, or w1,w2,..."),
-    moment: list[float] = typer.Option(..., "--moment", help="moment amplitude per unit inertia [1/s^2], or [N m] "
+    moment: list[float] = typer.Option([], "--moment", help="moment amplitude per unit inertia [1/s^2], or [N m] "
                                        "with --inertia; repeat for several"),
+    wave_amplitude: list[float] = typer.Option([], "--wave-amplitude", help="regular beam waves of this amplitude "
+                                               "[m] through the hull's F4 the scenario carries ([model.wave_moment]), "
+                                               "instead of --moment; repeat for several"),
     inertia: float = typer.Option(None, "--inertia", help="total roll inertia [kg m^2]: moments in N m"),
     direction: str = typer.Option("both", "--direction", help="up, down or both"),
     cycles: int = typer.Option(4, "--cycles", help="last forcing cycles analysed"),
@@ -53,18 +56,31 @@ def sweep(
                                             "plotted; repeat for several"),
     output: Path = typer.Option(Path("shiproll-sweep"), "-o", "--output", help="folder for sweep.nc and PNGs"),
 ):
-    """HERM sweep of a harmonic roll moment: write sweep.nc and plots (response, phases, inertia, traces)."""
+    """HERM sweep of a harmonic roll moment, or of regular waves through the hull's F4: write sweep.nc and plots
+    (response, phases, inertia, traces)."""
     from ..plotting import resonance as plots
     from ..resonance.sweep import herm_sweep
     from ..scenario import Scenario, ScenarioError
 
+    if bool(moment) == bool(wave_amplitude):
+        _fail("give the harmonic moment (--moment) or the regular waves' amplitude (--wave-amplitude), one of them")
     try:
         sc = Scenario.load(scenario)
         model = sc.model.build()
+        if wave_amplitude and sc.model.wave_moment is None:
+            raise ValueError(f"{scenario.name} carries no hull F4 ([model.wave_moment], written by shiproll hull): "
+                             "give the moment with --moment")
+        levels = moment or wave_amplitude
+        wave = sc.model.ship() if wave_amplitude else None
+        console.print(escape("moment: regular beam waves through the hull's F4 / I_total ([model.wave_moment])"
+                             if wave is not None else "moment: the harmonic moment of --moment, the same at every "
+                             "frequency" + ("; the hull's F4 is not used (--wave-amplitude uses it)"
+                                            if sc.model.wave_moment is not None else "")))
         omegas = parse_omegas(omega)
         with console.status(f"sweeping {len(omegas)} frequencies ({direction}) ..."):
-            ds = herm_sweep(model, omegas, moment if len(moment) > 1 else moment[0], direction=direction,
-                            cycles=cycles, inertia=inertia, max_cycles=max_cycles, trace_omegas=trace_omega or None)
+            ds = herm_sweep(model, omegas, levels if len(levels) > 1 else levels[0], direction=direction,
+                            cycles=cycles, inertia=inertia, max_cycles=max_cycles, trace_omegas=trace_omega or None,
+                            wave_moment=wave)
     except (ScenarioError, ValueError, TypeError, OSError, RuntimeError) as exc:
         _fail(str(exc))
     output.mkdir(parents=True, exist_ok=True)
@@ -90,7 +106,8 @@ def _sweep_table(ds) -> Table:
     table = Table(title="HERM sweep: peak response per branch")
     for col in ("branch", "omega at peak [rad/s]", "amplitude [deg]", "phase shift [deg]", "jump [rad/s]"):
         table.add_column(escape(col), justify="right" if col != "branch" else "left")
-    stack = [d for d in ("direction", "moment") if d in ds.dims]
+    level = "wave_amplitude" if "wave_amplitude" in ds.coords else "moment"
+    stack = [d for d in ("direction", level) if d in ds.dims]
     flat = ds.stack(branch=stack) if stack else ds.expand_dims(branch=[0])
     for b in range(flat.sizes["branch"]):
         sub = flat.isel(branch=b)
@@ -98,7 +115,8 @@ def _sweep_table(ds) -> Table:
         if not np.isfinite(amp).any():
             continue
         i = int(np.nanargmax(amp))
-        label = f"{sub['direction'].values}, moment {float(sub['moment']):g}"
+        label = (f"{sub['direction'].values}, wave amplitude {float(sub[level]):g} m" if level == "wave_amplitude"
+                 else f"{sub['direction'].values}, moment {float(sub[level]):g}")
         jump = float(sub["jump_omega"]) if "jump_omega" in sub else math.nan
         table.add_row(label, f"{float(sub['omega'][i]):.4g}", f"{math.degrees(amp[i]):.3f}",
                       f"{float(sub['phase_shift'][i]):.2f}", "-" if not math.isfinite(jump) else f"{jump:.4g}")

@@ -20,25 +20,32 @@ def _axes(ax, figsize=(6.4, 3.6)):
     return axes(ax, figsize)
 
 
+def _level(ds) -> str:
+    """The sweep's level: ``wave_amplitude`` for a sweep in regular waves, else ``moment``."""
+    return "wave_amplitude" if "wave_amplitude" in ds.coords else "moment"
+
+
 def _branches(ds):
-    """``(label, dataset)`` per direction and moment level of the sweep."""
+    """``(label, dataset)`` per direction and moment level (or wave amplitude) of the sweep."""
+    level = _level(ds)
+    word = "wave amplitude" if level == "wave_amplitude" else "moment"
     dirs = list(ds["direction"].values) if "direction" in ds.dims else [str(ds["direction"].values)]
-    moments = list(ds["moment"].values) if "moment" in ds.dims else [float(ds["moment"].values)]
-    unit = ds["moment"].attrs.get("units", "")
+    moments = list(ds[level].values) if level in ds.dims else [float(ds[level].values)]
+    unit = ds[level].attrs.get("units", "")
     for d in dirs:
         for m in moments:
             sub = ds
             if "direction" in ds.dims:
                 sub = sub.sel(direction=d)
-            if "moment" in ds.dims:
-                sub = sub.sel(moment=m)
-            label = f"sweep {d}" + (f", moment {m:g} {unit}" if "moment" in ds.dims else "")
+            if level in ds.dims:
+                sub = sub.sel({level: m})
+            label = f"sweep {d}" + (f", {word} {m:g} {unit}" if level in ds.dims else "")
             yield str(d), label, sub
 
 
 def _branch_lines(ax, ds, name, scale=1.0):
     """``scale * ds[name]`` against frequency, one line per branch (direction and moment level)."""
-    multi = "moment" in ds.dims
+    multi = _level(ds) in ds.dims
     for d, label, sub in _branches(ds):
         style = dict(_STYLE.get(d, {}))
         if multi:
@@ -93,7 +100,7 @@ def phase_curves(ds, title=None):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True, constrained_layout=True)
-    multi = "moment" in ds.dims
+    multi = _level(ds) in ds.dims
     for ax, name, ref in ((axes[0], "phase_shift", 90.0), (axes[1], "phase_difference", 180.0)):
         for d, label, sub in _branches(ds):
             style = dict(_STYLE.get(d, {}))
@@ -141,7 +148,7 @@ def traces(ds, title=None):
     if "trace_omega" not in ds.dims:
         raise ValueError("the sweep has no time traces; run herm_sweep(..., trace_omegas=[...]) to keep some")
     sub = ds
-    for dim in ("direction", "moment"):
+    for dim in ("direction", _level(ds)):
         if dim in sub.dims:
             sub = sub.isel({dim: 0})
     n = sub.sizes["trace_omega"]

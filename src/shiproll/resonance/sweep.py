@@ -63,14 +63,16 @@ def _check_int(name, value, low) -> int:
     return int(value)
 
 
-def _one_sweep(model, w_order, m0, scale, y0, opts, trace_idx, cycles):
-    """Run the frequencies in the order given; return per-frequency values, notes and traces."""
+def _one_sweep(model, w_order, m0s, scale, y0, opts, trace_idx, cycles):
+    """Run the frequencies in the order given (moment ``m0s[k]`` per unit inertia at ``w_order[k]``); return
+    per-frequency values, notes and traces."""
     values = {q: np.full(w_order.size, math.nan) for q in QUANTITIES}
     flags = {"steady_state": np.zeros(w_order.size, bool), "cycles_run": np.zeros(w_order.size, np.int64),
              "status": np.zeros(w_order.size, np.int64), "reason": np.full(w_order.size, "", dtype=object)}
     traces = {}
     state = y0
     for k, omega in enumerate(w_order):
+        m0 = float(m0s[k])
         run = run_to_steady(model, m0, float(omega), state, cycles=cycles, **opts)
         flags["cycles_run"][k], flags["status"][k], flags["steady_state"][k] = run.cycles_run, run.status, run.steady
         notes = [run.reason] if run.reason else []
@@ -93,8 +95,12 @@ def _one_sweep(model, w_order, m0, scale, y0, opts, trace_idx, cycles):
 
 def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, *, y0=(0.0, 0.0),
                samples_per_cycle=200, steady_rtol=1e-6, steady_atol=1e-10, max_cycles=400, rtol=1e-10,
-               atol=1e-12, barrier=None, capsize_angle=None, trace_omegas=None, hysteresis_rtol=0.01) -> xr.Dataset:
+               atol=1e-12, barrier=None, capsize_angle=None, trace_omegas=None, hysteresis_rtol=0.01,
+               wave_moment=None) -> xr.Dataset:
     """Frequency sweep of a harmonic roll moment, each frequency run to steady state.
+
+    The moment is either given (``moment``, the same at every frequency) or made by regular waves of amplitude
+    ``moment`` [m] through ``wave_moment`` (the hull's F4, or a wave-slope formula): ``m0(omega) = a |H(omega)|``.
 
     Parameters
     ----------
@@ -105,6 +111,7 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     moment : float or array_like
         Moment amplitude per unit total inertia ``m0`` [1/s^2]; with ``inertia`` a physical moment ``M0`` [N m]
         (``m0 = M0 / inertia``). Several values give a ``moment`` dimension (one independent sweep each).
+        With ``wave_moment``: the wave amplitude ``a`` [m] (a ``wave_amplitude`` dimension for several).
     direction : {"both", "up", "down"}
         Sweep up, down, or up then down (a ``direction`` dimension).
     cycles : int
@@ -131,6 +138,11 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
         frequencies nearest to these [rad/s] (variables ``trace_*`` over ``trace_omega`` and ``sample``).
     hysteresis_rtol : float
         Relative difference of the up and down amplitudes that counts as two branches (``direction="both"``).
+    wave_moment : shiproll.waves.WaveMoment or shiproll.waves.ModelWithWaveMoment, optional
+        How a wave of unit amplitude becomes a moment per unit total inertia, ``H(omega)`` [1/(s^2 m)]:
+        :class:`~shiproll.waves.HullMoment` (the hull's F4 / I_total at one heading), a model that carries its
+        hull's wave moment (the beam-sea row of its table), :class:`~shiproll.waves.TankSlope` or
+        :class:`~shiproll.waves.TrueSlope`. The moment then varies with frequency; ``moment_amplitude`` holds it.
 
     Returns
     -------
@@ -148,7 +160,15 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     >>> ds = herm_sweep(sr.RollModel(1.0, zeta=0.1), [0.8, 1.0, 1.2], 0.01, direction="up")
     >>> print(f"{float(ds.phase_shift.sel(omega=1.0)):.3f} deg, A = {float(ds.roll_amplitude.sel(omega=1.0)):.4f}")
     90.000 deg, A = 0.0500
+
+    In regular waves of 0.1 m through the true wave slope (``alpha0 = 1``):
+
+    >>> from shiproll.waves import TrueSlope
+    >>> ds = herm_sweep(sr.RollModel(1.0, zeta=0.1), [0.9, 1.0], 0.1, direction="up", wave_moment=TrueSlope(1.0, 1.0))
+    >>> print(f"{float(ds.moment_amplitude.sel(omega=1.0)):.5f} 1/s^2")
+    0.01019 1/s^2
     """
+    transfer = _transfer(wave_moment)
     if not isinstance(model, RollModel):
         raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
     w = _check_omegas(omegas)
@@ -158,9 +178,12 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     spc = _check_int("samples_per_cycle", samples_per_cycle, 16)
     max_cycles = _check_int("max_cycles", max_cycles, cycles + 1)
     scale = 1.0 if inertia is None else positive_float("inertia", inertia)
-    levels = finite_array("moment", np.atleast_1d(moment))
+    what = "moment" if transfer is None else "wave amplitude"
+    levels = finite_array(what, np.atleast_1d(moment))
     if np.any(levels == 0.0):
-        raise ValueError("moment must be non-zero, got 0; pass the amplitude of the harmonic moment")
+        raise ValueError(f"{what} must be non-zero, got 0; pass the amplitude of the harmonic "
+                         f"{'moment' if transfer is None else 'wave [m]'}")
+    gain = np.ones(w.size) if transfer is None else np.abs(transfer.transfer(w)) * scale
     several = np.ndim(moment) > 0 and levels.size > 1
     opts = dict(samples_per_cycle=spc, steady_rtol=positive_float("steady_rtol", steady_rtol),
                 steady_atol=positive_float("steady_atol", steady_atol), max_cycles=max_cycles,
@@ -178,12 +201,12 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     flags = {name: np.zeros((len(dirs), levels.size, w.size), dt) for name, dt in flag_dtypes.items()}
     trace = {name: np.full((len(dirs), levels.size, len(trace_idx), cycles * spc + 1), math.nan) for name in _TRACES}
     for j, level in enumerate(levels):
-        m0 = float(level) / scale
+        m0 = float(level) * gain / scale
         state = y0
         for d, name in enumerate(dirs):
             order = np.arange(w.size) if name == "up" else np.arange(w.size)[::-1]
             slots = {int(np.flatnonzero(order == i)[0]): s for s, i in enumerate(trace_idx)}
-            vals, fl, tr, state = _one_sweep(model, w[order], m0, scale, state, opts, slots, cycles)
+            vals, fl, tr, state = _one_sweep(model, w[order], m0[order], scale, state, opts, slots, cycles)
             for q in QUANTITIES:
                 data[q][d, j, order] = vals[q]
             for q in flags:
@@ -191,8 +214,28 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
             for k_sweep, series in tr.items():
                 for q, x in zip(_TRACES, series):
                     trace[q][d, j, slots[k_sweep]] = x
-    return _dataset(w, levels, dirs, data, flags, trace, trace_idx, per_unit, cycles, opts, several,
-                    hysteresis_rtol, model, inertia)
+    ds = _dataset(w, levels, dirs, data, flags, trace, trace_idx, per_unit, cycles, opts, several,
+                  hysteresis_rtol, model, inertia)
+    if transfer is None:
+        return ds
+    ds = ds.rename({"moment": "wave_amplitude"}) if "moment" in ds.dims or "moment" in ds.coords else ds
+    ds["wave_amplitude"].attrs.update(attrs("wave_amplitude"))
+    ds.attrs["wave_moment"] = getattr(transfer, "name", type(transfer).__name__)
+    return ds
+
+
+def _transfer(wave_moment):
+    """The :class:`~shiproll.waves.WaveMoment` of ``wave_moment`` (None stays None)."""
+    if wave_moment is None:
+        return None
+    from ..waves import ModelWithWaveMoment, WaveMoment
+
+    if isinstance(wave_moment, ModelWithWaveMoment):
+        return wave_moment.wave_moment.at(math.pi / 2)
+    if not isinstance(wave_moment, WaveMoment):
+        raise TypeError("wave_moment must be a shiproll.waves.WaveMoment (HullMoment, TankSlope, TrueSlope) or a "
+                        f"model carrying its hull's wave moment, got {type(wave_moment).__name__}")
+    return wave_moment
 
 
 def _coords(w, levels, dirs, per_unit) -> dict:
