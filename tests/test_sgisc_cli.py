@@ -111,3 +111,39 @@ def test_dead_ship_options_in_error_are_one_sentence(tmp_path):
     assert code == 2 and "give --hours" in text
     code, text = run(DEAD + ["--hours", "1", "--r-ds0", "0.1"])
     assert code == 2 and "--hours, --r-ds0 belong to dead-ship level 2: give its sea states with --scatter" in text
+
+
+def test_dead_ship_level2_simulates_the_roll_model_file_with_its_hulls_wave_moment(tmp_path):
+    """--roll-model: the scenario written by shiproll hull (model and F4 table) drives level 2."""
+    import numpy as np
+
+    w = np.linspace(0.1, 2.0, 12)
+    f4 = 4e7 * w**2 * np.exp(-1j * w)
+    model = tmp_path / "roll_model.toml"
+    model.write_text(f"""[model]
+omega_n = 0.3
+zeta = 0.02
+capsize_angle_deg = 60.0
+[model.wave_moment]
+total_inertia = 5.0e10
+omega = [{", ".join(repr(float(x)) for x in w)}]
+heading_deg = [90.0]
+f4_real = [[{", ".join(repr(float(x)) for x in f4.real)}]]
+f4_imag = [[{", ".join(repr(float(x)) for x in f4.imag)}]]
+[simulation]
+t_end = 10.0
+""")
+    scatter = tmp_path / "scatter.csv"
+    scatter.write_text("hs,9.5\n6.5,1.0\n")
+    args = DEAD + ["--downflooding-deg", "2", "--scatter", str(scatter), "--hours", "0.01", "--realisations", "2",
+                   "--components", "16", "--roll-model", str(model), "-o", str(tmp_path / "out")]
+    res = CliRunner().invoke(app, args)
+    assert res.exit_code == 0, res.output
+    text = (tmp_path / "out" / "report.txt").read_text()
+    assert "the hull's F4 / I_total (scenario table)" in text
+    res = CliRunner().invoke(app, args + ["--zeta", "0.05"])
+    assert res.exit_code == 2 and "--zeta and --roll-model both give the damping" in " ".join(res.output.split())
+    plain = tmp_path / "plain.toml"
+    plain.write_text("[model]\nomega_n = 0.3\nzeta = 0.02\n[simulation]\nt_end = 10.0\n")
+    res = CliRunner().invoke(app, [a if a != str(model) else str(plain) for a in args])
+    assert res.exit_code == 2 and "carries no hull F4" in " ".join(res.output.split())

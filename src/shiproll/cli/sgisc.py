@@ -116,6 +116,9 @@ def sgisc(
                                    "(default: as many as make the roll statistics converge)"),
     gust_components: int = typer.Option(None, "--gust-components", help="dead ship level 2: gust components per "
                                         "realisation (default: chosen for the roll)"),
+    roll_model: Path = typer.Option(None, "--roll-model", help="dead ship level 2: the roll-model scenario written "
+                                    "by shiproll hull (roll_model.toml): its damping and the hull's wave moment F4 "
+                                    "are simulated, instead of --zeta and the effective wave slope"),
     rho: float = RHO,
     output: Path = typer.Option(Path("shiproll-sgisc"), "-o", "--output", help="output folder"),
 ):
@@ -194,7 +197,20 @@ def sgisc(
                           downflooding_angle=None if downflooding_deg is None else math.radians(downflooding_deg),
                           draught=draught, rho=rho)
             level2 = None
-            if has_diagram:
+            if has_diagram and roll_model is not None:
+                from ..scenario import Scenario
+
+                model = Scenario.load(roll_model).model.ship()
+                if not hasattr(model, "total_inertia"):
+                    raise ValueError(f"{roll_model.name} carries no hull F4 ([model.wave_moment]) and so no total "
+                                     "inertia: write it with shiproll hull, or give --zeta and --omega-n instead")
+                if zeta is not None:
+                    raise ValueError("--zeta and --roll-model both give the damping of dead-ship level 2: give one")
+                level2 = dict(exposure=3600.0 * hours, realisations=realisations, seed=seed, roll_model=model,
+                              wind_speed=wind_speed, wind_coefficient=wind_coefficient, gusts=gusts, r_ds0=r_ds0,
+                              failure_angle=None if failure_deg is None else math.radians(failure_deg),
+                              n_components=components, gust_components=gust_components)
+            elif has_diagram:
                 if zeta is None or (omega_n is None and kxx is None):
                     raise ValueError("dead-ship level 2 simulates the hull's roll: give --zeta and --omega-n "
                                      "[rad/s] or --kxx [m]")

@@ -137,7 +137,10 @@ def assess_dead_ship(hull, *, kg, level1, diagram=None, level2=None, always_leve
     level2 : dict, optional
         Keywords of :func:`~.dead_ship_level2.dead_ship_level2` (``exposure``, ``realisations``, ``zeta``,
         ``omega_n`` or ``kxx``, ``wind_speed``, ``r_ds0``, ...); the hull, ``kg`` and level 1's ``draught`` are
-        passed on, and ``wind_area`` / ``wind_lever`` default to level 1's lateral area and lever.
+        passed on, and ``wind_area`` / ``wind_lever`` default to level 1's lateral area and lever. A
+        ``roll_model`` key (a roll model with its hull's wave moment, as a roll-model scenario file holds it, or a
+        ``HullRollModel``) is simulated instead of the roll model built from the hull's GZ; ``zeta``,
+        ``omega_n`` and ``kxx`` then stay out.
     always_level2 : bool
         Run level 2 even where level 1 clears the ship.
     standard : Standard, optional
@@ -179,6 +182,10 @@ def assess_dead_ship(hull, *, kg, level1, diagram=None, level2=None, always_leve
             if opts.get("wind_speed") is not None:
                 opts.setdefault("wind_area", float(l1.dataset.lateral_area))
                 opts.setdefault("wind_lever", float(l1.dataset.wind_lever))
-            opts.setdefault("draught", float(l1.dataset.draught))
-            out.results.append(dead_ship_level2(hull, diagram, kg=kg, **opts))
+            model = opts.pop("roll_model", None)
+            if model is None:
+                opts.setdefault("draught", float(l1.dataset.draught))
+                out.results.append(dead_ship_level2(hull, diagram, kg=kg, **opts))
+            else:
+                out.results.append(dead_ship_level2(model, diagram, **opts))
     return out
