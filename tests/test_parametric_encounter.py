@@ -62,6 +62,26 @@ def test_head_seas_at_the_speed_of_the_principal_tongue_are_unstable_and_elsewhe
         assert ds[name].attrs.get("units") is not None, name
 
 
+def test_each_speed_takes_its_own_damping():
+    """A damping that grows with speed suppresses the tongue at the speed where its zeta passes h / 4, and the
+    point's Floquet exponent is the chart's at that speed's zeta."""
+    from shiproll.parametric import mathieu_chart
+
+    lam, g, w0 = 200.0, 9.81, 0.4
+    wave = _wave([1.6, 2.0, 2.4, 2.0], 2.0, lam)  # h = 0.2: the principal tongue needs zeta < about h / 4
+    omega = math.sqrt(2 * math.pi * g / lam)
+    u2 = (2 * w0 - omega) * g / omega**2
+    law = lambda u: 0.02 if u < 0.5 * u2 else 0.06  # noqa: E731
+    ds = operating_points(wave, w0, speed=[0.2 * u2, u2], heading=[math.pi], zeta=law)
+    assert ds.damping_ratio_at_speed.values.tolist() == [0.02, 0.06]
+    assert ds.stable.values[1, 0] == 1.0  # at its own (high) damping the tongue's centre is stable
+    ref = mathieu_chart([float(ds.frequency_ratio[0, 0])], [0.2], 0.02)
+    assert float(ds.floquet_exponent[0, 0]) == float(ref.floquet_exponent[0, 0])
+    assert ds.attrs["damping"] == "given as a function of the speed"
+    with pytest.raises(ValueError, match="zeta at a speed must be zero or positive"):
+        operating_points(wave, w0, speed=[u2], heading=[math.pi], zeta=lambda u: -1.0)
+
+
 def test_the_mean_gm_sets_the_natural_frequency_of_the_chart():
     wave = _wave([0.5, 1.5], 1.0, 150.0)  # mean 1.0, calm 1.0
     lower = _wave([0.3, 1.3], 1.0, 150.0)  # mean 0.8

@@ -57,3 +57,21 @@ def test_the_polar_plot_draws_growth_and_stable_points(ship):
 def test_bad_risk_input_says_what_to_fix(ship):
     with pytest.raises(ValueError, match="speed must be zero or positive"):
         risk_over_headings(ship, 0.6, wave_length=60.0, wave_height=2.0, speed=[-1.0], heading=[math.pi], kg=3.0)
+
+
+def test_the_risk_map_takes_the_hulls_damping_at_each_speed(tmp_path):
+    """With the hull's roll model as zeta, each speed's points use Ikeda's damping at that speed."""
+    from shiproll.hull import roll_model
+
+    box = Hull.box(length=20.0, beam=4.0, depth=3.0, draught=1.5, n=(8, 4, 3))
+    r = roll_model(box, kg=1.5, kxx=1.4, cache_dir=tmp_path, progress=False)
+    speeds = [0.0, 2.0]
+    risk = risk_over_headings(box, r.model.omega_n, wave_length=20.0, wave_height=0.8, speed=speeds,
+                              heading=[math.pi], kg=1.5, draught=1.5, zeta=r)
+    want = [r.damping_at(u).zeta for u in speeds]
+    assert risk.damping_ratio_at_speed.values.tolist() == want and want[1] > want[0]
+    assert risk.attrs["damping"] == "the hull's, Ikeda's method at each speed"
+    fixed = risk_over_headings(box, r.model.omega_n, wave_length=20.0, wave_height=0.8, speed=speeds,
+                               heading=[math.pi], kg=1.5, draught=1.5, zeta=want[1])
+    assert float(risk.floquet_exponent[1, 0]) == float(fixed.floquet_exponent[1, 0])
+    assert float(risk.floquet_exponent[0, 0]) > float(fixed.floquet_exponent[0, 0])  # less damped at rest

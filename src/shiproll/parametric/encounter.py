@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_array, nonnegative_float, positive_float
+from .._validation import finite_array, positive_float
 from .mathieu import mathieu_chart
 
 from ..constants import G
@@ -124,23 +124,28 @@ def operating_points(wave, omega_n, *, speed, heading, zeta=0.0, g=G):
         Wave headings [rad] (0 following, ``pi`` head seas). The GM swing is the one of the longitudinal wave
         of ``wave``; at an oblique heading the ship sees the wave length ``lambda / |cos(mu)|`` along it, so
         compute ``wave`` for that length to place oblique points properly.
-    zeta : float
-        Linear roll damping ratio [1].
+    zeta : float, HullRollModel or callable
+        Linear roll damping ratio [1]: one number for every speed, a hull roll model (its damping at each
+        speed, Ikeda's speed terms) or a function of the speed [m/s].
     g : float
         Gravity [m/s^2].
 
     Returns
     -------
     xarray.Dataset
-        Over ``ship_speed`` and ``wave_heading``: ``encounter_omega`` [rad/s, magnitude], ``frequency_ratio``
+        Over ``ship_speed``: ``damping_ratio_at_speed``. Over ``ship_speed`` and ``wave_heading``:
+        ``encounter_omega`` [rad/s, magnitude], ``frequency_ratio``
         ``m omega_e / omega_m`` (the chart's abscissa; ``m`` = ``modulation_harmonic``, see :func:`gm_modulation`), ``floquet_exponent``, ``stable`` (NaN where the ship rides with the waves,
         ``omega_e = 0``); scalars ``modulation`` ``h`` and ``natural_omega_wave``, the natural frequency at the mean GM.
     """
     import xarray as xr
 
+    from .damping import damping_law
+
     w0 = positive_float("omega_n", omega_n)
-    zeta = nonnegative_float("zeta", zeta)
+    law, how = damping_law(zeta)
     U, mu = speeds_and_headings(speed, heading)
+    z_at = np.array([law(u) for u in U])
     gm_m, h, harmonic = gm_modulation(wave["gm_wave"].values, wave["crest_position"].values,
                                       float(wave["wave_length"]))
     gm0 = float(wave["gm"])
@@ -154,7 +159,7 @@ def operating_points(wave, omega_n, *, speed, heading, zeta=0.0, g=G):
     expo = np.full(ratio.shape, np.nan)
     stable = np.full(ratio.shape, np.nan)
     for idx in zip(*np.nonzero(ok)):
-        ds = mathieu_chart([ratio[idx]], [h], zeta)
+        ds = mathieu_chart([ratio[idx]], [h], float(z_at[idx[0]]))
         expo[idx] = float(ds.floquet_exponent[0, 0])
         stable[idx] = float(ds.stable[0, 0])
     dims = ("ship_speed", "wave_heading")
@@ -163,11 +168,13 @@ def operating_points(wave, omega_n, *, speed, heading, zeta=0.0, g=G):
          "frequency_ratio": (dims, ratio, attrs("frequency_ratio")),
          "floquet_exponent": (dims, expo, attrs("floquet_exponent")),
          "stable": (dims, stable, attrs("stable")),
+         "damping_ratio_at_speed": (("ship_speed",), z_at, attrs("damping_ratio_at_speed")),
          "modulation": ((), h, attrs("modulation")),
          "natural_omega_wave": ((), wm, attrs("natural_omega_wave")),
          "modulation_harmonic": ((), harmonic, attrs("modulation_harmonic"))},
         coords={"ship_speed": ("ship_speed", U, attrs("ship_speed")),
                 "wave_heading": ("wave_heading", mu, attrs("wave_heading"))},
     )
-    out.attrs.update(zeta=zeta, gm_mean=gm_m, wave_omega=omega)
+    out.attrs.update(zeta=float(z_at[0]) if np.all(z_at == z_at[0]) else "at each speed: damping_ratio_at_speed",
+                     damping=how, gm_mean=gm_m, wave_omega=omega)
     return out

@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import nonnegative_float, positive_float
+from .._validation import positive_float
 from .encounter import encounter_frequency, gm_modulation, speeds_and_headings, wave_frequency
 from .mathieu import mathieu_chart
 from .wave import gz_in_waves
@@ -40,13 +40,14 @@ def risk_over_headings(hull, omega_n, *, wave_length, wave_height, speed, headin
         Ship speeds [m/s] and wave headings [rad] (0 following, ``pi`` head seas).
     kg : float
         Height of G above the keel [m].
-    zeta : float
-        Linear roll damping ratio [1].
+    zeta : float, HullRollModel or callable
+        Linear roll damping ratio [1]: one number for every speed, a hull roll model (its damping at each
+        speed, Ikeda's speed terms) or a function of the speed [m/s].
 
     Returns
     -------
     xarray.Dataset
-        Over ``ship_speed`` and ``wave_heading``: ``encounter_omega``, ``frequency_ratio``, ``modulation``,
+        Over ``ship_speed``: ``damping_ratio_at_speed``. Over ``ship_speed`` and ``wave_heading``: ``encounter_omega``, ``frequency_ratio``, ``modulation``,
         ``floquet_exponent``, ``stable`` (NaN where the wave along the ship is longer than 20 wave lengths
         or the ship rides with the waves).
 
@@ -62,9 +63,12 @@ def risk_over_headings(hull, omega_n, *, wave_length, wave_height, speed, headin
     """
     import xarray as xr
 
+    from .damping import damping_law
+
     lam = positive_float("wave_length", wave_length)
-    zeta = nonnegative_float("zeta", zeta)
+    law, how = damping_law(zeta)
     U, mu = speeds_and_headings(speed, heading)
+    z_at = np.array([law(u) for u in U])
     shape = (U.size, mu.size)
     out = {k: np.full(shape, np.nan) for k in ("encounter_omega", "frequency_ratio", "modulation",
                                                "modulation_harmonic", "floquet_exponent", "stable")}
@@ -90,12 +94,14 @@ def risk_over_headings(hull, omega_n, *, wave_length, wave_height, speed, headin
         out["modulation"][:, j] = h
         out["modulation_harmonic"][:, j] = harmonic
     for idx in zip(*np.nonzero(out["frequency_ratio"] > 1e-9)):
-        ds = mathieu_chart([out["frequency_ratio"][idx]], [out["modulation"][idx]], zeta)
+        ds = mathieu_chart([out["frequency_ratio"][idx]], [out["modulation"][idx]], float(z_at[idx[0]]))
         out["floquet_exponent"][idx] = float(ds.floquet_exponent[0, 0])
         out["stable"][idx] = float(ds.stable[0, 0])
     dims = ("ship_speed", "wave_heading")
     res = xr.Dataset({k: (dims, v, attrs(k)) for k, v in out.items()},
                      coords={"ship_speed": ("ship_speed", U, attrs("ship_speed")),
                              "wave_heading": ("wave_heading", mu, attrs("wave_heading"))})
-    res.attrs.update(zeta=zeta, wave_length=lam, wave_height=float(wave_height), omega_n=float(omega_n))
+    res["damping_ratio_at_speed"] = (("ship_speed",), z_at, attrs("damping_ratio_at_speed"))
+    res.attrs.update(zeta=float(z_at[0]) if np.all(z_at == z_at[0]) else "at each speed: damping_ratio_at_speed",
+                     damping=how, wave_length=lam, wave_height=float(wave_height), omega_n=float(omega_n))
     return res

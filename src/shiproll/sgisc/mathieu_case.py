@@ -20,6 +20,7 @@ import math
 
 import numpy as np
 
+from ..parametric.damping import damping_law  # noqa: F401  (the reports describe it)
 from .._validation import count, nonnegative_float, positive_float
 from ..parametric import mathieu_chart, wave_frequency
 
@@ -45,28 +46,6 @@ def tongue_speeds(omega, target, service_speed, g=G):
         if 0.0 <= u <= service_speed:
             out.append(float(u))
     return sorted(set(out))
-
-
-def damping_law(zeta):
-    """``(zeta(speed), description)``: the damping ratio [1] as a function of the ship speed [m/s].
-
-    ``zeta`` is a number (the same at every speed), a hull roll model (its :meth:`damping_at`, Ikeda's method at
-    each speed) or a function of the speed.
-
-    Examples
-    --------
-    >>> f, how = damping_law(0.01)
-    >>> f(5.0), how
-    (0.01, 'the same at every speed')
-    """
-    if hasattr(zeta, "damping_at"):
-        return (lambda u: float(zeta.damping_at(float(u)).zeta)), "the hull's, Ikeda's method at each speed"
-    if callable(zeta):
-        def law(u):
-            return nonnegative_float("zeta at a speed", zeta(float(u)))
-        return law, "given as a function of the speed"
-    z = nonnegative_float("zeta", zeta)
-    return (lambda u: z), "the same at every speed"
 
 
 def damping_line(law, how, service_speed, knot=0.514444) -> str:
