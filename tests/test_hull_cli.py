@@ -53,3 +53,34 @@ def test_hull_command_refuses_an_unknown_eddy_variant(tmp_path):
     res = CliRunner().invoke(app, ["hull", str(tmp_path / "b.stl"), "--draught", "1.0", "--kg", "1.4", "--kxx", "1.6",
                                    "--damping", "bem", "--eddy", "cylinder-fit", "-o", str(tmp_path / "o")])
     assert res.exit_code == 2 and "--eddy belongs to Ikeda's method" in " ".join(res.output.split())
+
+
+def test_hull_command_writes_the_coupled_raos_the_python_call_gives(tmp_path, monkeypatch):
+    """--raos: raos.nc over frequency, heading and dof, equal to sr.hull.raos on the same hull and loading."""
+    import math
+
+    import xarray as xr
+
+    from shiproll.hull import Hull
+    from shiproll.hull.seakeeping import raos
+
+    monkeypatch.setenv("SHIPROLL_CACHE", str(tmp_path / "cache"))
+    v, f = box_mesh(10.0, 4.0, 3.0, (8, 4, 3))
+    stl = tmp_path / "barge.stl"
+    meshio.write_points_cells(str(stl), v, [("triangle", triangulate(f, v))], binary=True)
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["hull", str(stl), "--draught", "1.0", "--kg", "1.4", "--kxx", "1.6", "--damping",
+                                   "bem", "--n-omega", "3", "--raos", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert "coupled RAOs (sway, heave, roll free) in raos.nc" in " ".join(res.output.split())
+    with xr.open_dataset(out / "raos.nc", engine="h5netcdf") as ds:
+        ds = ds.load()
+    assert list(ds.dof.values) == ["sway", "heave", "roll"]
+    np.testing.assert_allclose(np.degrees(ds.wave_heading.values), [0, 45, 90, 135, 180])
+    assert ds.rao_amplitude.attrs["units"] and ds.rao_amplitude.attrs["long_name"]
+    ref = raos(Hull.from_mesh(stl, draught=1.0), ds.omega.values, kg=1.4, kxx=1.6, heading=math.pi / 2,
+               damping="none", cache_dir=tmp_path / "cache2", progress=False)
+    np.testing.assert_allclose(ds.rao_amplitude.sel(wave_heading=math.pi / 2, method="nearest").values,
+                               ref.rao_amplitude.isel(wave_heading=0).values, rtol=1e-6)
+    peak = float(ds.rao_amplitude.sel(dof="roll").isel(wave_heading=2).max())
+    assert f"beam-sea roll peak {peak:.4g} rad/m" in " ".join(res.output.split())

@@ -193,8 +193,8 @@ def hull(
     console.print(table)
     if motions is not None:
         beam_sea = motions.sel(wave_heading=math.pi / 2, method="nearest")
-        i = int(beam_sea.rao_amplitude.sel(dof="roll").argmax())
-        console.print(f"coupled RAOs ({motions.attrs['free_dofs']} free) in raos.nc; beam-sea roll peak "
+        i = int(np.argmax(beam_sea.rao_amplitude.sel(dof="roll").values))
+        console.print(f"coupled RAOs ({', '.join(motions.attrs['free_dofs'].split())} free) in raos.nc; beam-sea roll peak "
                       f"{float(beam_sea.rao_amplitude.sel(dof='roll')[i]):.4g} rad/m at {float(motions.omega[i]):.4g} rad/s")
     console.print(f"Results in [bold]{output}[/]; simulate with: shiproll simulate {output / 'roll_model.toml'}")
 
