@@ -20,7 +20,7 @@ def test_hull_command_writes_tables_plots_and_a_scenario(tmp_path, monkeypatch):
     out = tmp_path / "out"
     res = CliRunner().invoke(app, ["hull", str(tmp_path / "barge.stl"), "--draught", "1.0", "--kg", "1.4",
                                    "--kxx", "1.6", "--damping", "bem", "--n-omega", "3",
-                                   "--wave-amplitude", "0.1", "-o", str(out)])
+                                   "--wave-amplitude", "0.1", "--no-refine", "-o", str(out)])
     assert res.exit_code == 0, res.output
     for name in ("hydrostatics.csv", "gz.csv", "gz.png", "radiation.nc", "radiation.png", "roll_model.toml"):
         assert (out / name).is_file(), name
@@ -70,7 +70,7 @@ def test_hull_command_writes_the_coupled_raos_the_python_call_gives(tmp_path, mo
     meshio.write_points_cells(str(stl), v, [("triangle", triangulate(f, v))], binary=True)
     out = tmp_path / "out"
     res = CliRunner().invoke(app, ["hull", str(stl), "--draught", "1.0", "--kg", "1.4", "--kxx", "1.6", "--damping",
-                                   "bem", "--n-omega", "3", "--raos", "-o", str(out)])
+                                   "bem", "--n-omega", "3", "--raos", "--no-refine", "-o", str(out)])
     assert res.exit_code == 0, res.output
     assert "coupled RAOs (sway, heave, roll free) in raos.nc" in " ".join(res.output.split())
     with xr.open_dataset(out / "raos.nc", engine="h5netcdf") as ds:
@@ -79,7 +79,7 @@ def test_hull_command_writes_the_coupled_raos_the_python_call_gives(tmp_path, mo
     np.testing.assert_allclose(np.degrees(ds.wave_heading.values), [0, 45, 90, 135, 180])
     assert ds.rao_amplitude.attrs["units"] and ds.rao_amplitude.attrs["long_name"]
     ref = raos(Hull.from_mesh(stl, draught=1.0), ds.omega.values, kg=1.4, kxx=1.6, heading=math.pi / 2,
-               damping="none", cache_dir=tmp_path / "cache2", progress=False)
+               damping="none", refine=False, cache_dir=tmp_path / "cache2", progress=False)
     np.testing.assert_allclose(ds.rao_amplitude.sel(wave_heading=math.pi / 2, method="nearest").values,
                                ref.rao_amplitude.isel(wave_heading=0).values, rtol=1e-6)
     peak = float(ds.rao_amplitude.sel(dof="roll").isel(wave_heading=2).max())

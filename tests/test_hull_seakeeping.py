@@ -163,10 +163,30 @@ def test_a_coarse_box_is_refined_for_the_bem_and_the_counts_reported(tmp_path):
     meshio.write_points_cells(str(tmp_path / "box.stl"), v, [("triangle", f)])
     hull = Hull.from_mesh(tmp_path / "box.stl", draught=1.0)
     assert hull.n_panels == 12
-    ds = radiation(hull, [2.0], kg=1.0, lid=False, refine=True, cache_dir=tmp_path, progress=False)
+    assert hull.cad_panels  # a file's panels: refined by default
+    ds = radiation(hull, [2.0], kg=1.0, lid=False, cache_dir=tmp_path, progress=False)
     assert ds.attrs["mesh_panels"] == 14 and ds.attrs["refined"] == 1
     assert ds.attrs["panels"] > 40 * ds.attrs["mesh_panels"]
     assert hull.hydrostatics(kg=1.0).gm == pytest.approx(0.5 + 9 / 12 - 1.0, rel=1e-12)  # exact surface kept
+
+
+def test_refinement_keeps_to_its_face_cap_and_says_so(tmp_path, monkeypatch):
+    """A wavelength far below the panels: refinement stops at the cap and warns which frequencies are short of panels;
+    a generated hull is solved as built unless refine=True."""
+    from shiproll.hull import refine as R
+
+    v, f = _box12(6.0, 3.0, 2.0)
+    vv, ff, radius = R.refine_capped(v, np.column_stack([f, f[:, 2]]), 0.01, max_faces=500)
+    assert len(ff) <= 500 and radius > 0.01 and R.face_radii(vv, ff).max() <= radius * (1 + 1e-12)
+    monkeypatch.setattr(R, "MAX_FACES", 300)
+    hull = Hull.from_mesh((v, f), draught=1.0)
+    with pytest.warns(UserWarning, match=r"refined to at most 300 faces .* frequencies above about .* rad/s are resolved"):
+        ds = radiation(hull, [2.0], kg=1.0, lid=False, cache=False, progress=False)
+    assert ds.attrs["panels"] <= 300 and ds.attrs["refined"] == 1
+    box = Hull.box(6.0, 3.0, 2.0, draught=1.0, n=(2, 1, 1))
+    assert radiation(box, [2.0], kg=1.0, lid=False, cache=False, progress=False).attrs["refined"] == 0
+    with pytest.raises(TypeError, match="refine must be True, False or None"):
+        radiation(box, [2.0], kg=1.0, refine="yes", cache=False, progress=False)
 
 
 @pytest.mark.slow

@@ -153,7 +153,7 @@ def test_the_scenario_of_shiproll_hull_drives_the_seaway_with_the_hulls_wave_mom
     v, f = box_mesh(10.0, 4.0, 3.0, (8, 4, 3))
     meshio.write_points_cells(str(tmp_path / "barge.stl"), v, [("triangle", triangulate(f, v))], binary=True)
     res = CliRunner().invoke(app, ["hull", str(tmp_path / "barge.stl"), "--draught", "1.0", "--kg", "1.4", "--kxx",
-                                   "1.6", "--damping", "bem", "--n-omega", "3", "--wave-moment-n", "16", "-o",
+                                   "1.6", "--damping", "bem", "--n-omega", "3", "--wave-moment-n", "16", "--no-refine", "-o",
                                    str(tmp_path / "hull")])
     assert res.exit_code == 0, res.output
     path = tmp_path / "hull" / "roll_model.toml"

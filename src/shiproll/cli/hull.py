@@ -111,6 +111,9 @@ def hull(
                               "--kyy and --kzz) at the plot frequencies and headings 0, 45, ..., 180 deg"),
     kyy: float = typer.Option(None, "--kyy", help="dry pitch radius of gyration [m] (with --raos)"),
     kzz: float = typer.Option(None, "--kzz", help="dry yaw radius of gyration [m] (with --raos)"),
+    refine: bool = typer.Option(None, "--refine/--no-refine", help="subdivide BEM panels coarser than the highest "
+                                "frequency and the draught need (default: a mesh file's panels yes, a section "
+                                "table's no); the counts are printed"),
     output: Path = typer.Option(Path("shiproll-hull"), "-o", "--output", help="output folder"),
 ):
     """From a hull and its loading condition to the roll model: hydrostatics, GZ, A44/B44/F4, damping, scenario TOML."""
@@ -134,14 +137,14 @@ def hull(
         with console.status("building the roll model (BEM at the natural frequency) ..."):
             try:
                 r = roll_model(h, kg=kg, kxx=kxx, speed=speed, bilge_keels=bk, draught=draught,
-                               displacement=displacement, rho=rho, damping=damping,
+                               displacement=displacement, rho=rho, damping=damping, refine=refine,
                                eddy_variant=eddy if damping == "ikeda" else None)
             except ModuleNotFoundError as exc:
                 if "ikeda" in str(exc):
                     raise ValueError("Ikeda's damping is not available in this installation; use --damping bem") from None
                 raise
         omegas = np.linspace(0.4, 2.0, max(int(n_omega), 2)) * r.omega_n
-        bem = radiation(r.hull, omegas, kg=kg, draught=r.draught, rho=rho, progress=True)
+        bem = radiation(r.hull, omegas, kg=kg, draught=r.draught, rho=rho, refine=refine, progress=True)
         table = _wave_moment_table(r, wave_moment_band, wave_moment_n, headings_deg)
         motions = None
         if raos:
@@ -153,7 +156,7 @@ def hull(
                                    heading=np.radians([0.0, 45.0, 90.0, 135.0, 180.0]),
                                    free=DOFS if six else BEAM_SEA_DOFS, bilge_keels=bk,
                                    wave_amplitude=wave_amplitude if wave_amplitude > 0 else None,
-                                   damping="ikeda" if damping == "ikeda" else "none")
+                                   damping="ikeda" if damping == "ikeda" else "none", refine=refine)
     except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
         _fail(str(exc))
     output.mkdir(parents=True, exist_ok=True)

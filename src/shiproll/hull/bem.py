@@ -49,7 +49,7 @@ def default_threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omega_max=None, water_depth=math.inf,
+def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=None, omega_max=None, water_depth=math.inf,
          g=G):
     """The immersed Capytaine body of the hull with rigid-body dofs about G, waterline at z = 0.
 
@@ -64,9 +64,10 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omeg
         A lid slightly below the waterplane against irregular frequencies.
     dofs : sequence of str
         Capytaine's names of the dofs kept: ``"Surge"``, ``"Sway"``, ``"Heave"``, ``"Roll"``, ``"Pitch"``, ``"Yaw"``.
-    refine : bool
+    refine : bool or None
         Subdivide wetted panels larger than :func:`shiproll.hull.refine.target_radius` (against the shortest
-        wavelength at ``omega_max`` and the draught and beam); the hull itself is not changed.
+        wavelength at ``omega_max`` and the draught and beam); the hull itself is not changed. None (default):
+        a mesh file's panels are refined, generated ones not (:func:`shiproll.hull.refine.resolve`).
     omega_max : float, optional
         Highest frequency to be solved [rad/s] (for the wavelength criterion).
     water_depth : float
@@ -84,7 +85,7 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omeg
     cpt = _capytaine()
     T = hull._resolve_draught(draught, None, 1025.0)
     from . import hydrostatics as hs
-    from .refine import subdivide, target_radius
+    from .refine import MAX_FACES, refine_capped, resolve, target_radius
 
     up = hs.upright(hull.triangle_vertices, T)
     xg = float(up["centroid"][0])
@@ -97,11 +98,20 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=False, omeg
     mesh = immersed(full)
     n_wet = int(mesh.nb_faces)
     radius = math.nan
-    if refine:
+    if resolve(hull, refine):
         # the whole surface is split before the waterline cut, so that the cut leaves small pieces only
         beam = float(np.ptp(mesh.vertices[:, 1])) if n_wet else 2 * T
         radius = target_radius(omega_max=omega_max, draught=T, beam=beam, g=g, water_depth=water_depth)
-        v, f = subdivide(full.vertices, full.faces, radius)
+        wanted = radius
+        v, f, radius = refine_capped(full.vertices, full.faces, radius, max_faces=MAX_FACES)
+        if radius > wanted * (1 + 1e-9):
+            import warnings
+
+            lam = 8.0 * radius
+            w_ok = math.sqrt(2 * math.pi * g / lam)
+            warnings.warn(f"{hull.name}: BEM panels refined to at most {MAX_FACES} faces (radius {radius:.3g} m "
+                          f"against the {wanted:.3g} m wanted); frequencies above about {w_ok:.3g} rad/s are "
+                          "resolved with fewer than 8 panels per wavelength", stacklevel=3)
         if len(f) != full.nb_faces:
             mesh = immersed(cpt.Mesh(v, f, name=hull.name, auto_check=False))
     g_point = (xg, 0.0, float(kg) - T)
@@ -224,7 +234,7 @@ def solve(b, omegas, headings, *, rho=1025.0, g=G, water_depth=math.inf, n_threa
 
 
 def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=G,
-              excitation=True, refine=False, cache=True, cache_dir=None, n_threads=None, progress=True):
+              excitation=True, refine=None, cache=True, cache_dir=None, n_threads=None, progress=True):
     """Roll added inertia, radiation damping and wave excitation moment about G by Capytaine.
 
     Roll alone: the hull is held in sway, heave and the other dofs while it rolls (see
@@ -247,9 +257,10 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
         Also solve the diffraction problems for F4 (False: radiation only, about half the work).
     rho, g : float
         Water density [kg/m^3] and gravity [m/s^2].
-    refine : bool
+    refine : bool or None
         Subdivide panels too large for the highest frequency or the hull's draught and beam
-        (:mod:`shiproll.hull.refine`); the counts before and after are in the attributes.
+        (:mod:`shiproll.hull.refine`); the counts before and after are in the attributes. None (default): a
+        mesh file's panels are refined where too coarse, a hull paneled by the package is solved as built.
     cache : bool
         Keep the result in a NetCDF file keyed by a hash of mesh, frequencies and options; a second
         call with the same inputs reads it back and solves nothing.
@@ -281,7 +292,10 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
     T = hull._resolve_draught(draught, None, rho)
     if not excitation:
         headings = np.array([])
-    opts = [round(float(kg), 12), round(float(T), 12), bool(lid), float(rho), float(g), bool(refine)]
+    from .refine import resolve
+
+    refine = resolve(hull, refine)
+    opts = [round(float(kg), 12), round(float(T), 12), bool(lid), float(rho), float(g), refine]
     key = cache_key(hull, "roll", omegas, headings, opts)
     path = cache_file("roll", key, cache_dir)
     if cache and path.is_file():

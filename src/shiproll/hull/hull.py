@@ -59,6 +59,9 @@ class Hull:
         only BEM results depend on the panel count.
     lpp : float or None
         Length between perpendiculars [m] where given; :attr:`length` falls back on the waterline length.
+    cad_panels : bool
+        The panels are a file's (:meth:`from_mesh`), not generated for the BEM: the BEM refines those that are
+        coarser than it needs (:mod:`shiproll.hull.refine`) unless told not to.
 
     Examples
     --------
@@ -76,6 +79,7 @@ class Hull:
     lpp: float | None = None
     _sections: Sections | None = field(default=None, repr=False, compare=False)
     bem_vertices: np.ndarray | None = field(default=None, repr=False, compare=False)
+    cad_panels: bool = field(default=False, repr=False, compare=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     # ------------------------------------------------------------------ constructors
@@ -111,7 +115,7 @@ class Hull:
         src = str(path_or_mesh) if isinstance(path_or_mesh, (str,)) or hasattr(path_or_mesh, "suffix") else "mesh"
         v, tri, pan = checked_surface(v, f, units=units, source=src)
         hull = cls(v, tri, None, name or (getattr(path_or_mesh, "stem", None) or "hull"), pan,
-                   None if lpp is None else positive_float("lpp", lpp))
+                   None if lpp is None else positive_float("lpp", lpp), cad_panels=True)
         return hull.at_draught(draught) if draught is not None else hull
 
     @classmethod

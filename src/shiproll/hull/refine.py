@@ -21,6 +21,29 @@ from ..constants import G
 PANELS_PER_WAVELENGTH = 8.0
 #: panel radii per smallest wetted dimension (the draught or the half-beam)
 PANELS_PER_DIMENSION = 4.0
+#: the most faces refinement makes of the whole surface: a dense BEM costs O(n^2) memory and up to O(n^3) time,
+#: so beyond it the panels stay larger and the highest frequencies are resolved less (said in a warning)
+MAX_FACES = 4000
+
+
+def resolve(hull, refine) -> bool:
+    """Whether the BEM refines the hull's panels: ``refine`` where given, else for a file's panels only.
+
+    A hull read from a mesh file (:meth:`~shiproll.hull.Hull.from_mesh`) carries the panels CAD made, so by
+    default (``refine=None``) they are refined where coarser than :func:`target_radius`; a hull from a section
+    table, a box or a cylinder is paneled for the BEM by its own ``n_girth`` / ``n`` and solved as built.
+
+    Examples
+    --------
+    >>> from shiproll.hull import Hull
+    >>> resolve(Hull.box(10.0, 4.0, 3.0, draught=1.0), None), resolve(Hull.box(10.0, 4.0, 3.0), True)
+    (False, True)
+    """
+    if refine is None:
+        return bool(getattr(hull, "cad_panels", False))
+    if not isinstance(refine, (bool, np.bool_)):
+        raise TypeError(f"refine must be True, False or None (refine a mesh file's panels), got {refine!r}")
+    return bool(refine)
 
 
 def wavelength(omega, g=G, water_depth=math.inf) -> float:
@@ -59,6 +82,20 @@ def target_radius(*, omega_max=None, draught, beam, g=G, water_depth=math.inf) -
     if omega_max is not None:
         size = min(size, wavelength(omega_max, g, water_depth) / PANELS_PER_WAVELENGTH)
     return size
+
+
+def refine_capped(vertices, faces, radius, max_faces=MAX_FACES):
+    """:func:`subdivide` to ``radius`` [m], or to the smallest radius that keeps ``max_faces`` faces.
+
+    Returns
+    -------
+    (vertices, faces, radius) : the refined panels and the target radius used [m].
+    """
+    v, f = subdivide(vertices, faces, radius)
+    while len(f) > max_faces:
+        radius *= max(1.05, math.sqrt(len(f) / max_faces))
+        v, f = subdivide(vertices, faces, radius)
+    return v, f, radius
 
 
 def _templates(n):

@@ -202,7 +202,8 @@ class HullRollModel:
 
         o = self.options
         ds = (o.get("potential_flow") or radiation)(self.hull, omegas, kg=self.kg, draught=self.draught, heading=heading, lid=o["lid"],
-                       rho=o["rho"], g=o["g"], cache=o["cache"], cache_dir=o["cache_dir"], progress=o["progress"])
+                       rho=o["rho"], g=o["g"], cache=o["cache"], cache_dir=o["cache_dir"], progress=o["progress"],
+                       refine=o.get("refine"))
         return ds.excitation_moment.isel(wave_heading=0).values
 
     def regular_wave(self, amplitude, omega, heading=math.pi / 2, phase=0.0):
@@ -246,8 +247,12 @@ class HullRollModel:
 
 def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=None, speed=0.0, bilge_keels=None,
                amplitude=DEFAULT_AMPLITUDE, damping="ikeda", eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, lid=True,
-               cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20, potential_flow=None) -> HullRollModel:
+               cache=True, cache_dir=None, progress=False, tol=1e-4, max_iter=20, potential_flow=None,
+               refine=None) -> HullRollModel:
     """Build the roll model of a hull; see :meth:`shiproll.RollModel.from_hull` for the parameters.
+
+    ``refine``: subdivide BEM panels coarser than the BEM needs (:func:`shiproll.hull.refine.resolve`; None: a mesh
+    file's panels are refined, a hull paneled by the package is solved as built).
 
     ``potential_flow``: a function with the signature of :func:`shiproll.hull.radiation` giving A44, B44 and F4
     (default :func:`~shiproll.hull.radiation`, roll alone with sway and heave held;
@@ -290,7 +295,8 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
     c44 = mass * g * gm
     w = math.sqrt(c44 / i_dry)
     history = []
-    opts = dict(kg=kg, draught=T, lid=lid, rho=rho, g=g, cache=cache, cache_dir=cache_dir, progress=progress)
+    opts = dict(kg=kg, draught=T, lid=lid, rho=rho, g=g, cache=cache, cache_dir=cache_dir, progress=progress,
+                refine=refine)
     a44 = b44 = math.nan
     for _ in range(int(max_iter)):
         ds = (potential_flow or radiation)(hull, [w], excitation=False, **opts)

@@ -93,7 +93,7 @@ def _dof_array(mat, dofs, name):
 
 # ---------------------------------------------------------------------------------------------- potential flow
 def hydrodynamics(hull, omegas, *, kg, draught=None, heading=math.pi / 2, dofs=DOFS, lid=True, rho=1025.0,
-                  g=G, water_depth=math.inf, refine=False, cache=True, cache_dir=None, n_threads=None,
+                  g=G, water_depth=math.inf, refine=None, cache=True, cache_dir=None, n_threads=None,
                   progress=True):
     """Added mass, radiation damping and wave excitation of the hull's rigid-body dofs about G (Capytaine).
 
@@ -142,7 +142,10 @@ def hydrodynamics(hull, omegas, *, kg, draught=None, heading=math.pi / 2, dofs=D
     T = hull._resolve_draught(draught, None, rho)
     if math.isfinite(depth) and depth <= T:
         raise ValueError(f"water_depth={depth:g} m is not below the keel (draught {T:g} m); give the depth of the water")
-    opts = [round(kg, 12), round(float(T), 12), bool(lid), float(rho), float(g), bool(refine), list(dofs),
+    from .refine import resolve
+
+    refine = resolve(hull, refine)
+    opts = [round(kg, 12), round(float(T), 12), bool(lid), float(rho), float(g), refine, list(dofs),
             str(depth)]
     key = cache_key(hull, "coupled", omegas, headings, opts)
     path = cache_file("coupled", key, cache_dir)
@@ -420,7 +423,7 @@ def solve_motions(hydro, mass, stiffness, *, free=None, springs=None, dampers=No
 
 def raos(hull, omegas, *, kg, kxx, kyy=None, kzz=None, draught=None, displacement=None, heading=math.pi / 2,
          free=BEAM_SEA_DOFS, springs=None, dampers=None, wave_amplitude=None, damping="ikeda", bilge_keels=None,
-         eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, water_depth=math.inf, lid=True, refine=False, cache=True,
+         eddy_variant=None, rho=1025.0, g=G, nu=1.14e-6, water_depth=math.inf, lid=True, refine=None, cache=True,
          cache_dir=None, n_threads=None, progress=True):
     """Response amplitude operators of the hull in regular waves, from the hull and its loading condition.
 
@@ -626,7 +629,7 @@ def effective_roll(hydro, mass, stiffness, *, free=None, springs=None, dampers=N
 
 def coupled_radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, rho=1025.0, g=G,
                       excitation=True, cache=True, cache_dir=None, progress=True, free=BEAM_SEA_DOFS, springs=None,
-                      dampers=None, kyy=None, kzz=None, water_depth=math.inf, refine=False):
+                      dampers=None, kyy=None, kzz=None, water_depth=math.inf, refine=None):
     """:func:`shiproll.hull.radiation`'s Dataset with the coupling to the other free dofs folded into roll.
 
     ``added_inertia``, ``radiation_damping`` and ``excitation_moment`` are :func:`effective_roll`'s: the roll of a
