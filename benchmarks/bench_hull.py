@@ -9,6 +9,9 @@
 3. ``RollModel.from_hull`` end to end on the KVLCC2 model (1:68), no cache: hydrostatics, GZ table, BEM
    fixed point for A44(omega_n), damping (Ikeda when ``shiproll.hull.damping`` is present, else BEM).
 
+``--box`` prints instead the 12-triangle box STL (6 x 3 x 2 m, draught 1 m, KG 1 m) refined for the BEM against
+quad meshes of the same box at 576, 1296 and 2304 wetted panels: A44, B44 and |F4| at 2.0 and 2.5 rad/s.
+
 ``--girth`` prints instead the KVLCC2 model's roll model against the BEM panels per half-section (12, 24, 48;
 volume, GM, omega_n and Ikeda's components at 5 deg, 0 and 15.5 kn), the table of the user guide's hull page.
 """
@@ -108,10 +111,13 @@ def main(argv=None) -> int:
     parser.add_argument("--only-gz", action="store_true", help="part 1 only")
     parser.add_argument("--only-forms", action="store_true", help="part 4 only")
     parser.add_argument("--girth", action="store_true", help="the KVLCC2 roll model against the panels per half-section")
+    parser.add_argument("--box", action="store_true", help="the 12-triangle box refined, against quad meshes")
     args = parser.parse_args(argv)
     import capytaine as cpt
 
     cpt.set_logging("ERROR")
+    if args.box:
+        return box_study()
     if args.girth:
         print("KVLCC2 1:68 against n_girth (volume, GM full scale; damping at 5 deg model scale [N m s])")
         print("| n_girth | BEM panels | volume [m^3] | GM [m] | omega_n [rad/s] | friction | eddy | wave (BEM) | "
@@ -200,6 +206,27 @@ def main(argv=None) -> int:
           f"omega_n predicted {r.omega_n:.4f} vs identified {measured:.4f} rad/s ({rec.name}): "
           f"{100 * (r.omega_n / measured - 1):+.2f} %; wave-only zeta {r.model.zeta:.4f}")
     return forms()
+
+
+def box_study() -> int:
+    """The 12-triangle box, refined by default, against quad meshes of the same box."""
+    from shiproll.hull import Hull, radiation
+
+    L, B, D = 6.0, 3.0, 2.0
+    v = np.array([[x, y, z] for x in (-L / 2, L / 2) for y in (-B / 2, B / 2) for z in (0, D)])
+    quads = [(0, 2, 6, 4), (1, 5, 7, 3), (0, 4, 5, 1), (2, 3, 7, 6), (0, 1, 3, 2), (4, 6, 7, 5)]
+    tri = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))])
+    om = [2.0, 2.5]
+    rows = [("12 triangles, refined", Hull.from_mesh((v, tri), draught=1.0))]
+    rows += [(f"quads {n}", Hull.box(L, B, D, draught=1.0, n=n)) for n in ((24, 12, 8), (36, 18, 12), (48, 24, 16))]
+    print("box 6 x 3 x 2 m, draught 1 m, KG 1 m, no lid; at 2.0 / 2.5 rad/s")
+    print("| mesh | wetted panels | A44 [kg m^2] | B44 [N m s] | abs(F4) [N m/m] |")
+    for name, h in rows:
+        ds = radiation(h, om, kg=1.0, lid=False, cache=False, progress=False)
+        a, b, f = ds.added_inertia.values, ds.radiation_damping.values, np.abs(ds.excitation_moment.values).ravel()
+        print(f"| {name} | {ds.attrs['panels']} | {a[0]:.1f} / {a[1]:.1f} | {b[0]:.2f} / {b[1]:.2f} | "
+              f"{f[0]:.1f} / {f[1]:.1f} |")
+    return 0
 
 
 def forms() -> int:

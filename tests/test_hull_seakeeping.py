@@ -190,8 +190,9 @@ def test_refinement_keeps_to_its_face_cap_and_says_so(tmp_path, monkeypatch):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="refined, the 12-triangle box's B44 is +21 % / +8 % off the fine mesh's at "
-                   "2.0 / 2.5 rad/s (A44 and F4 within 0.6 %): the 2 % target is not met yet")
+@pytest.mark.xfail(strict=True, reason="refined, the 12-triangle box's B44 is +21 % / +8 % off the 2304-panel mesh's at "
+                   "2.0 / 2.5 rad/s (A44 and F4 within 0.6 %), and that mesh's own B44 still moves 4 % from 1296 "
+                   "panels: the 2 % target is not met")
 def test_twelve_triangle_box_matches_a_fine_mesh(tmp_path):
     """A44, B44 and F4 of the 12-triangle box against a 2304-panel box (quads, edge T/8)."""
     v, f = _box12(6.0, 3.0, 2.0)
