@@ -119,8 +119,10 @@ def readme_rows():
 README_TABLE = readme_rows()
 
 
-def test_readme_table_has_all_rows():
-    assert len(README_TABLE) == 6
+def test_the_table_holds_every_speed_and_variant_the_example_computes(results):
+    _, _, pred = results
+    computed = {(label, variant) for label in pred for variant in VARIANTS.values() if variant in pred[label]}
+    assert set(README_TABLE) == computed and computed
 
 
 @pytest.mark.parametrize("key", sorted(README_TABLE))

@@ -107,7 +107,10 @@ def test_bad_operating_input_says_what_to_fix():
 
 
 def test_the_package_exposes_parametric():
-    assert sr.parametric.mathieu_chart is not None
+    for name in sr.parametric.__all__:
+        obj = getattr(sr.parametric, name)
+        assert callable(obj) and obj.__module__.startswith("shiproll.parametric."), name
+        assert "Examples" in (obj.__doc__ or "") or "Parameters" in (obj.__doc__ or ""), name
 
 
 def test_the_chart_plot_marks_the_operating_points():

@@ -71,9 +71,12 @@ def test_the_steady_amplitude_of_parametric_roll_matches_harmonic_balance(ratio)
     assert out.attrs["steady"] == 1 and out.capsized.item() == 0
     assert out.roll_period_ratio.item() == pytest.approx(2.0, rel=1e-3)  # roll at half the encounter frequency
     assert out.roll_amplitude.item() == pytest.approx(_harmonic_balance(h, zeta, alpha, ratio), rel=0.03)
-    if ratio == 2.0:  # the figures the README quotes
-        assert out.roll_amplitude.item() == pytest.approx(0.3584, abs=5e-5)
-        assert _harmonic_balance(h, zeta, alpha, ratio) == pytest.approx(0.3614, abs=5e-5)
+    if ratio == 2.0:  # the figures the user guide prints
+        from _docs import page
+
+        text = " ".join(page("guide/parametric.md").split())
+        assert (f"{out.roll_amplitude.item():.4f} rad against {_harmonic_balance(h, zeta, alpha, ratio):.4f} from "
+                "harmonic balance") in text
     for name in ("roll_angle", "roll_velocity", "crest_position", "roll_amplitude"):
         assert out[name].attrs["units"] and out[name].attrs["long_name"]
 

@@ -147,9 +147,16 @@ def test_the_area_centre_height_gives_z_as_half_the_draught_more(box):
     assert float(a.dataset.area_b) == pytest.approx(float(b.dataset.area_b))
 
 
-def test_the_sources_are_cited():
-    assert "GUID-3F53B871-EA5D-4D06-92C0-6FDBF1C40BB7" in FOUND["weather_criterion"][1]
-    assert "ecfr.gov/current/title-46/section-28.575" in FOUND["weather_roll_back"][1]
+def test_the_result_cites_the_rule_it_computed(box):
+    """The dataset names the resolution whose criterion it evaluated, and theta1 from the factors is the
+    46 CFR 28.575 formula the sources give, evaluated (109 k X1 X2 sqrt(r s) degrees)."""
+    r = dead_ship_level1(box, kg=KG, draught=T, lateral_area=A, wind_lever=Z, x1=0.9, x2=0.95, k=1.0, s=0.05)
+    assert "A.749(18) 3.2.2" in r.dataset.attrs["source"] and "A.749(18) 3.2.2" in FOUND["weather_criterion"][1]
+    assert "28.575" in FOUND["weather_roll_back"][1] and "46 CFR 28.575" in r.report()
+    og = KG - T
+    rr = 0.73 + 0.6 * og / T
+    want = math.radians(109.0 * 1.0 * 0.9 * 0.95 * math.sqrt(rr * 0.05))
+    assert float(r.dataset.roll_back_angle) == pytest.approx(want, rel=1e-12)
 
 
 @pytest.mark.parametrize("kwargs, match", [

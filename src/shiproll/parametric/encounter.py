@@ -59,7 +59,13 @@ def encounter_frequency(omega, speed, heading, g=G):
 
 
 def wave_frequency(wave_length, g=G):
-    """Deep-water angular frequency ``sqrt(2 pi g / lambda)`` [rad/s] of a wave of length ``lambda`` [m]."""
+    """Deep-water angular frequency ``sqrt(2 pi g / lambda)`` [rad/s] of a wave of length ``lambda`` [m].
+
+    Examples
+    --------
+    >>> round(wave_frequency(320.0), 4)   # a wave as long as a VLCC
+    0.4389
+    """
     return math.sqrt(2.0 * math.pi * g / positive_float("wave_length", wave_length))
 
 
@@ -137,6 +143,20 @@ def operating_points(wave, omega_n, *, speed, heading, zeta=0.0, g=G):
         ``encounter_omega`` [rad/s, magnitude], ``frequency_ratio``
         ``m omega_e / omega_m`` (the chart's abscissa; ``m`` = ``modulation_harmonic``, see :func:`gm_modulation`), ``floquet_exponent``, ``stable`` (NaN where the ship rides with the waves,
         ``omega_e = 0``); scalars ``modulation`` ``h`` and ``natural_omega_wave``, the natural frequency at the mean GM.
+
+    Examples
+    --------
+    A GM of 2 m swinging by 20 % once per 200 m wave, met head on at the speed where the encounter frequency is
+    twice the natural one (the principal tongue):
+
+    >>> import math, numpy as np, xarray as xr
+    >>> wave = xr.Dataset({"gm_wave": ("crest_position", [1.6, 2.0, 2.4, 2.0]), "gm": ((), 2.0),
+    ...                    "wave_length": ((), 200.0)}, coords={"crest_position": [0.0, 50.0, 100.0, 150.0]})
+    >>> w = wave_frequency(200.0)
+    >>> u = (0.8 - w) * 9.81 / w**2
+    >>> pts = operating_points(wave, 0.4, speed=[u], heading=[math.pi], zeta=0.02)
+    >>> round(float(pts.frequency_ratio[0, 0]), 6), int(pts.stable[0, 0])
+    (2.0, 0)
     """
     import xarray as xr
 

@@ -34,6 +34,20 @@ class WaveRestoring:
     coefficients : ndarray, shape (P, M)
         Complex Fourier coefficients of ``c_p`` over ``exp(i m k x_c)``, ``m = 0 .. M-1`` (real part of
         the sum, the m > 0 terms doubled).
+
+    Examples
+    --------
+    A GM of 1 m swinging by 30 % over a 100 m wave, linear in the heel:
+
+    >>> import numpy as np, xarray as xr
+    >>> xc, phi = np.arange(8) * 12.5, np.radians([0.0, 10.0, 20.0])
+    >>> gm = 1.0 + 0.3 * np.cos(2 * np.pi * xc / 100.0)
+    >>> ds = xr.Dataset({"gz_wave": (("crest_position", "heel_angle"), gm[:, None] * phi[None, :]),
+    ...                  "gm_wave": ("crest_position", gm), "gm": ((), 1.0), "wave_length": ((), 100.0)},
+    ...                 coords={"crest_position": xc, "heel_angle": phi})
+    >>> law = WaveRestoring.from_table(ds)
+    >>> round(float(law.gm(25.0)), 6), round(float(law(0.1, 0.0)), 6)
+    (1.0, 0.13)
     """
 
     wave_length: float
