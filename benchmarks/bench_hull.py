@@ -41,6 +41,7 @@ def girth_rows(girths=(12, 24, 48), scale=68.0, cache_dir=None):
     """The KVLCC2 model's roll model against ``n_girth``: one dict a mesh (the hull page's table)."""
     import warnings
 
+    from shiproll.constants import KNOT
     from shiproll.hull import froude_scale
     from shiproll.hull.rollmodel import roll_model
 
@@ -52,7 +53,7 @@ def girth_rows(girths=(12, 24, 48), scale=68.0, cache_dir=None):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")  # Capytaine's panel-size warning above 0.8 rad/s full scale
                 r = roll_model(hull, kg=18.6 / scale, kxx=23.2 / scale, rho=1000.0, cache_dir=cache_dir,
-                               speed=knots * 0.514444 / math.sqrt(scale), amplitude=np.radians([2.0, 5.0, 15.0]))
+                               speed=knots * KNOT / math.sqrt(scale), amplitude=np.radians([2.0, 5.0, 15.0]))
             c = r.damping.sel(roll_amplitude=math.radians(5.0))
             row[knots] = {k: float(c[k]) for k in ("friction", "eddy", "lift", "wave", "total")}
         row.update(volume=froude_scale(float(r.hydrostatics.displacement_volume), "volume", scale),

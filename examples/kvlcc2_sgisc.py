@@ -41,7 +41,7 @@ from shiproll.sgisc import (Assessment, WaveCases, dead_ship_level1, dead_ship_l
 ROOT = Path(__file__).resolve().parents[1]
 TABLE = ROOT / "tests" / "data" / "kvlcc2-hull" / "sections.csv"
 L, KG, KXX, DEPTH = 320.0, 18.6, 23.2, 30.0
-KNOT = 0.514444
+from shiproll.constants import KNOT  # noqa: E402  (m/s per knot)
 FREEBOARD = DEPTH - 20.8
 AREA = FREEBOARD * L + 40.0 * 20.0                                  # assumed windage [m^2]
 CENTRE = (FREEBOARD * L * FREEBOARD / 2 + 800.0 * (FREEBOARD + 10.0)) / AREA   # above the waterline [m]

@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from shiproll.constants import KNOT
+
 from shiproll.hull import Hull
 from shiproll.hull.damping import ikeda
 from shiproll.hull.sections import (lewis_is_fair, read_sections, read_table, rounded_area, rounded_panels,
@@ -118,7 +120,7 @@ def model_sections():
 
 @pytest.mark.parametrize("knots", [0.0, 15.5])
 def test_ikeda_on_a_hull_from_the_table_does_not_depend_on_its_panels(knots):
-    speed = knots * 0.514444 / math.sqrt(SCALE)
+    speed = knots * KNOT / math.sqrt(SCALE)
     kw = dict(kg=KG / SCALE, speed=speed, wave_damping=0.7, rho=1000.0)
     omega, phi = 2.45, math.radians(5.0)
     ref = ikeda(model_sections(), omega, phi, **kw)

@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 import pytest
+
+from shiproll.constants import KNOT
 import xarray as xr
 
 import shiproll as sr
@@ -133,5 +135,5 @@ def test_the_chart_plot_marks_the_operating_points():
     offsets = np.concatenate([c.get_offsets() for c in ax.collections if isinstance(c, PathCollection)])
     np.testing.assert_allclose(offsets[:, 1], 0.2)
     assert sorted(offsets[:, 0]) == pytest.approx(sorted(pts.frequency_ratio.values.ravel()))
-    assert offsets.shape[0] == 2 and [t.get_text() for t in ax.texts] == ["0 kn", f"{u2 / 0.514444:.0f} kn"]
+    assert offsets.shape[0] == 2 and [t.get_text() for t in ax.texts] == ["0 kn", f"{u2 / KNOT:.0f} kn"]
     matplotlib.pyplot.close(fig)

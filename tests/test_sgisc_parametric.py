@@ -6,6 +6,8 @@ import math
 import numpy as np
 import pytest
 
+from shiproll.constants import KNOT
+
 from shiproll.hull import Hull
 from shiproll.parametric import mathieu_chart, operating_points, gz_in_waves
 from shiproll.sgisc import (NOT_FOUND, WaveCases, assess_parametric_roll, parametric_level1,
@@ -151,7 +153,7 @@ def kvlcc2():
 
 
 def test_kvlcc2_level1_regression(kvlcc2):
-    res = parametric_level1(kvlcc2, kg=18.6, wave_height=0.0167 * 320.0, speed=15.5 * 0.514444, n_crests=16)
+    res = parametric_level1(kvlcc2, kg=18.6, wave_height=0.0167 * 320.0, speed=15.5 * KNOT, n_crests=16)
     ds = res.dataset
     assert float(ds.gm) == pytest.approx(5.6694, abs=5e-4)         # the loading condition's 5.73 m
     assert float(ds.gm_wave_min) == pytest.approx(5.5119, abs=5e-4)
@@ -168,16 +170,16 @@ def test_kvlcc2_level2_check1_agrees_with_the_operating_points(kvlcc2):
     cases = WaveCases([lam], [H2], [1.0], source="the ship's own wave")
     out = {}
     for kn in (15.5, 17.0):
-        res = parametric_level2_check1(kvlcc2, kg=18.6, cases=cases, service_speed=kn * 0.514444, zeta=0.0049,
+        res = parametric_level2_check1(kvlcc2, kg=18.6, cases=cases, service_speed=kn * KNOT, zeta=0.0049,
                                        omega_n=0.3007, n_crests=16, n_speeds=3, r_pr0=0.06)
         out[kn] = int(res.dataset.case_index[0])
     xc = crest_positions(kvlcc2, lam, 16)
     wave = gz_in_waves(kvlcc2, wave_length=lam, wave_height=H2, crest_positions=xc, heel_angles=[0.0], kg=18.6)
-    speeds = np.linspace(0.0, 17.0, 171) * 0.514444
+    speeds = np.linspace(0.0, 17.0, 171) * KNOT
     pts = operating_points(wave, 0.3007, speed=speeds, heading=[0.0, math.pi], zeta=0.0049)
     unstable = pts.stable.values == 0
     assert out[17.0] == int(unstable.any())
-    assert out[15.5] == int(unstable[speeds <= 15.5 * 0.514444].any())
+    assert out[15.5] == int(unstable[speeds <= 15.5 * KNOT].any())
     assert out == {15.5: 0, 17.0: 1}
 
 

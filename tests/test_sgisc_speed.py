@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 from shiproll.hull import Hull
 from shiproll.sgisc import WaveCases, parametric_level2_check1
 
-KNOT = 0.514444
+from shiproll.constants import KNOT  # noqa: E402
 G = 9.81
 DATA = Path(__file__).parent / "data" / "kvlcc2-hull" / "sections.csv"
 

@@ -41,47 +41,14 @@ def load_hull(source: Path, *, units="m", depth=None, draught=None, lpp=None, n_
 
 
 def _plots(out: Path, result, bem, title):
-    import matplotlib
+    from ..plotting import hull as plots
+    from ._common import agg, save_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    gz = result.gz
-    ax.plot(np.degrees(gz.heel_angle), gz.gz, "k-")
-    ax.axhline(0, color="0.6", lw=0.8)
-    ax.set_xlabel("heel angle [deg]")
-    ax.set_ylabel("GZ [m]")
-    ax.set_title(f"{title}: GZ at constant displacement")
-    fig.tight_layout()
-    fig.savefig(out / "gz.png", dpi=150)
-    plt.close(fig)
-    fig, axes = plt.subplots(3, 1, figsize=(6, 8), sharex=True)
-    w = bem.omega.values
-    for ax, (name, label) in zip(axes, (("added_inertia", "A44 [kg m^2]"), ("radiation_damping", "B44 [N m s]"),
-                                         ("excitation_moment_amplitude", "|F4| [N m/m]"))):
-        y = bem[name].values
-        ax.plot(w, y if y.ndim == 1 else y[:, 0], "o-", ms=3)
-        ax.axvline(result.omega_n, color="0.6", ls="--", lw=0.8)
-        ax.set_ylabel(label)
-    axes[-1].set_xlabel("omega [rad/s]")
-    axes[0].set_title(f"{title}: roll radiation and beam-sea excitation about G")
-    fig.tight_layout()
-    fig.savefig(out / "radiation.png", dpi=150)
-    plt.close(fig)
-    comp = result.damping
-    if comp is not None:
-        names = [n for n in ("friction", "eddy", "lift", "wave", "bilge_keel") if n in comp]
-        fig, ax = plt.subplots(figsize=(6, 4))
-        amp = np.degrees(result.amplitude)
-        ax.stackplot(amp, *[np.broadcast_to(np.asarray(comp[n]), amp.shape) for n in names], labels=names)
-        ax.set_xlabel("roll amplitude [deg]")
-        ax.set_ylabel("equivalent B44 [N m s]")
-        ax.set_title(f"{title}: Ikeda's components")
-        ax.legend(loc="upper left")
-        fig.tight_layout()
-        fig.savefig(out / "damping.png", dpi=150)
-        plt.close(fig)
+    agg()
+    save_figure(plots.gz_curve(result, title=title), out / "gz.png")
+    save_figure(plots.radiation(bem, result.omega_n, title=title), out / "radiation.png")
+    if result.damping is not None:
+        save_figure(plots.damping_components(result, title=title), out / "damping.png")
 
 
 def hull(

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import finite_float, nonnegative_float, positive_float
-from ..constants import G
+from ..constants import G, KNOT
 
 DEFAULT_AMPLITUDE = (math.radians(2.0), math.radians(15.0))
 
@@ -32,7 +32,7 @@ def check_speed(speed, length, g=G) -> float:
     if fn > 0.5:
         raise ValueError(
             f"speed={u:g} m/s gives a Froude number of {fn:.2f} for a hull {length:.4g} m long, beyond any displacement "
-            f"ship; if it is in knots, pass speed={u * 0.514444:.4g} (m/s)"
+            f"ship; if it is in knots, pass speed={u * KNOT:.4g} (m/s)"
         )
     return u
 

@@ -10,9 +10,12 @@ Every function takes ``ax=`` (a new figure is made when None) and returns the fi
 * :mod:`.basins` — global dynamics: ``basin_map``, ``erosion_curve``, ``bifurcation_diagram``;
 * :mod:`.parametric` — parametric roll: ``mathieu_chart`` with the ship's operating points.
 * :mod:`.seaway` — seaway statistics: ``exceedance_curve``.
+* :mod:`.sgisc` — the stability criteria: ``weather_criterion``, ``sea_states``, ``check1_cases``, ``check2_speeds``;
+* :mod:`.hull` — a hull's roll model: ``gz_curve``, ``radiation``, ``damping_components``.
 """
 
-from . import basins, parametric, records, resonance, seaway, simulation
+from . import basins, hull, parametric, records, resonance, seaway, sgisc, simulation
 from .simulation import phase_portrait, time_history
 
-__all__ = ["basins", "parametric", "records", "resonance", "seaway", "simulation", "time_history", "phase_portrait"]
+__all__ = ["basins", "hull", "parametric", "records", "resonance", "seaway", "sgisc", "simulation", "time_history",
+           "phase_portrait"]

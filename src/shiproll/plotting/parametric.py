@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..constants import KNOT
 from ._axes import axes
 
 __all__ = ["mathieu_chart", "risk_polar"]
@@ -51,7 +52,7 @@ def mathieu_chart(chart, points=None, ax=None, title=None, label_speed=True):
             speeds = np.broadcast_to(points["ship_speed"].values[:, None], ratio.shape)
             for x, y, u in zip(ratio.ravel(), hh.ravel(), speeds.ravel()):
                 if np.isfinite(x):
-                    ax.annotate(f"{u / 0.514444:.0f} kn", (x, y), textcoords="offset points", xytext=(0, 6),
+                    ax.annotate(f"{u / KNOT:.0f} kn", (x, y), textcoords="offset points", xytext=(0, 6),
                                 ha="center", fontsize="x-small")
         ax.legend(loc="upper left", fontsize="small", frameon=False)
     ax.set_xlim(r.min(), r.max())
@@ -84,7 +85,7 @@ def risk_polar(risk, ax=None, title=None):
         fig, ax = plt.subplots(figsize=(4.8, 4.2), subplot_kw=dict(projection="polar"), constrained_layout=True)
     fig = ax.figure
     mu = risk["wave_heading"].values
-    kn = risk["ship_speed"].values / 0.514444
+    kn = risk["ship_speed"].values / KNOT
     expo = np.where(risk["stable"].values == 0, risk["floquet_exponent"].values, np.nan)
     theta, rad = np.meshgrid(mu, kn)
     ax.set_theta_zero_location("S")  # following seas (mu = 0) at the bottom, head seas at the top

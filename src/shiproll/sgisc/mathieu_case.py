@@ -24,7 +24,7 @@ from ..parametric.damping import damping_law  # noqa: F401  (the reports describ
 from .._validation import count, nonnegative_float, positive_float
 from ..parametric import mathieu_chart, wave_frequency
 
-from ..constants import G
+from ..constants import G, KNOT
 MIN_RATIO = 0.25
 STABLE_TOL = 1e-7  # the tolerance of mathieu_chart: stable where the largest multiplier is at most 1 + tol
 HEADINGS = (0.0, math.pi)  # following, head seas
@@ -48,7 +48,7 @@ def tongue_speeds(omega, target, service_speed, g=G):
     return sorted(set(out))
 
 
-def damping_line(law, how, service_speed, knot=0.514444) -> str:
+def damping_line(law, how, service_speed, knot=KNOT) -> str:
     """The damping ratio a report prints: one number, or its values at 0 and at the service speed.
 
     Examples
@@ -97,14 +97,14 @@ def _bands(U, unstable, evaluated, margin):
     return out
 
 
-def describe_bands(bands, service_speed, knot=0.514444) -> str:
+def describe_bands(bands, service_speed, knot=KNOT) -> str:
     """One heading's unstable speed bands in words.
 
     Examples
     --------
-    >>> describe_bands([(15.87 * 0.514444, 16.09 * 0.514444)], 17.0 * 0.514444)
+    >>> describe_bands([(15.87 * KNOT, 16.09 * KNOT)], 17.0 * KNOT)
     'unstable 15.87-16.09 kn (stable elsewhere from 0 to 17.00 kn)'
-    >>> describe_bands([], 17.0 * 0.514444)
+    >>> describe_bands([], 17.0 * KNOT)
     'stable from 0 to 17.00 kn'
     """
     top = service_speed / knot

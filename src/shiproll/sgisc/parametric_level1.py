@@ -23,7 +23,7 @@ from ..parametric import gz_in_waves
 from .guideline import not_found
 from .result import NOT_VULNERABLE, UNDETERMINED, VULNERABLE, CriterionResult
 
-KNOT = 0.514444
+from ..constants import KNOT  # noqa: E402  (re-exported for the reports)
 
 
 def crest_positions(hull, wave_length, n):

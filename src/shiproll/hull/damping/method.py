@@ -16,7 +16,7 @@ from .lift import lift_damping
 from .sections import Sections, as_sections
 from .wave import wave_speed_factor
 from .wave_strip import strip_wave_damping
-from ...constants import G
+from ...constants import G, KNOT
 
 COMPONENTS = ("friction", "eddy", "lift", "wave", "bilge_keel")
 LONG_NAMES = {
@@ -47,8 +47,8 @@ def check_inputs(omega, phi_a, speed, length, g):
     froude = speed / math.sqrt(g * length)
     if froude > 0.5:
         raise ValueError(f"speed {speed:g} m/s gives a Froude number of {froude:.2f} on L = {length:g} m, far "
-                         f"beyond a displacement ship: give the speed in m/s (knots * 0.5144 = "
-                         f"{speed * 0.5144:.3g} m/s), at the scale of the hull")
+                         f"beyond a displacement ship: give the speed in m/s (knots * 0.514444 = "
+                         f"{speed * KNOT:.3g} m/s), at the scale of the hull")
     return phi
 
 

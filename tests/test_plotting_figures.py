@@ -1,0 +1,80 @@
+"""Figures ready for a paper: no offset notation on axes whose units should scale, nothing drawn outside the
+figure, a labelled natural frequency, no zero-valued components in a legend."""
+
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import xarray as xr  # noqa: E402
+
+from shiproll.plotting import hull as hull_plots  # noqa: E402
+
+
+def _inside(fig):
+    """What of the drawn figure lies outside it: the overhang in pixels on each side (none for a figure that
+    fits; a clipped title or label sticks out)."""
+    fig.canvas.draw()
+    tight = fig.get_tightbbox(fig.canvas.get_renderer()).transformed(fig.dpi_scale_trans)
+    box = fig.bbox
+    over = {"left": box.x0 - tight.x0, "right": tight.x1 - box.x1, "bottom": box.y0 - tight.y0, "top": tight.y1 - box.y1}
+    return {k: v for k, v in over.items() if v > 1.0}
+
+
+def _bem(scale):
+    w = np.linspace(0.2, 0.6, 6)
+    return xr.Dataset({"added_inertia": ("omega", scale * (1.0 + 1e-6 * w)),
+                       "radiation_damping": ("omega", scale * 0.1 * w),
+                       "excitation_moment_amplitude": ("omega", scale * 0.01 * w**2)}, coords={"omega": w})
+
+
+class _Result:
+    """The parts of a HullRollModel the plots read."""
+
+    def __init__(self, zero_lift=True):
+        self.amplitude = np.radians(np.linspace(2.0, 15.0, 6))
+        a = self.amplitude
+        self.damping = xr.Dataset({"friction": ("roll_amplitude", 1e8 + 0 * a), "eddy": ("roll_amplitude", 3e9 * a),
+                                   "lift": ("roll_amplitude", 0 * a if zero_lift else 1e8 + 0 * a),
+                                   "wave": ("roll_amplitude", 5e8 + 0 * a)})
+        phi = np.radians(np.arange(0.0, 181.0, 5.0))
+        self.gz = xr.Dataset({"gz": ("heel_angle", 2.0 * np.sin(2 * phi))}, coords={"heel_angle": phi})
+
+
+def test_the_radiation_figure_labels_omega_n_and_writes_full_numbers():
+    fig = hull_plots.radiation(_bem(2.0e10), omega_n=0.4, title="a very long hull name for a title")
+    texts = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any(t.startswith("omega_n = 0.4") for t in texts)
+    assert not _inside(fig), _inside(fig)
+    # an axis whose values differ by 1e-6 relative is not drawn as "1e-5 + 1" with an offset
+    for ax in fig.axes:
+        assert ax.yaxis.get_major_formatter().get_useOffset() is False
+
+
+def test_the_damping_figure_leaves_zero_components_out_of_the_legend():
+    fig = hull_plots.damping_components(_Result(), title="KVLCC2")
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert labels == ["friction", "eddy", "wave"] and "zero: lift" in fig.axes[0].get_title()
+    assert fig.axes[0].yaxis.get_major_formatter().get_useOffset() is False
+    assert not _inside(fig), _inside(fig)
+    with pytest.raises(ValueError, match="has no Ikeda components"):
+        r = _Result()
+        r.damping = None
+        hull_plots.damping_components(r)
+
+
+def test_the_gz_figure_fits():
+    fig = hull_plots.gz_curve(_Result(), title="KVLCC2")
+    assert not _inside(fig) and math.isclose(fig.axes[0].get_xlim()[1], 189.0, rel_tol=0.05)
+
+
+def test_the_overhang_check_sees_a_clipped_title():
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(3.0, 2.0))
+    ax.set_title("a title far too long for a figure this narrow, so it runs off both sides")
+    assert {"left", "right"} <= set(_inside(fig))
+    plt.close(fig)
