@@ -186,7 +186,7 @@ def test_heel_in_degrees_is_refused():
 
 
 def test_compiled_integrals_match_the_numpy_reference():
-    from shiproll.hull._clip import submerged_integrals, submerged_sums
+    from shiproll.hull.clipping import submerged_integrals, submerged_sums
 
     table = {"x": [0, 20, 40, 60], "beam": [6, 10, 10, 6], "draught": [3, 4, 4, 3], "area": [12, 36, 36, 12]}
     hull = Hull.from_sections(table, depth=7.0)
@@ -208,10 +208,10 @@ def test_free_trim_keeps_b_below_g_and_the_volume():
     phi = np.radians([0.0, 20.0, 45.0, 70.0, 110.0])
     held = hull.gz_table(phi, kg=3.0)
     free = hull.gz_table(phi, kg=3.0, free_trim=True)
-    from shiproll.hull.hydrostatics import _frames
+    from shiproll.hull.hydrostatics import heel_frames
 
     lcb = float(hull.hydrostatics().lcb)
-    _, t, _ = _frames(phi, free.trim.values)
+    _, t, _ = heel_frames(phi, free.trim.values)
     from shiproll.hull.hydrostatics import gz_values
 
     out = gz_values(hull.triangle_vertices, phi, float(hull.hydrostatics().displacement_volume), 3.0, free_trim=True)

@@ -113,7 +113,7 @@ def test_a_trimmed_ship_heels_about_its_inclined_axis(ship):
 def test_a_circular_cylinder_in_a_wave_rights_by_r_minus_kg_at_every_crest_position():
     # every section is a circle about the axis and the end caps push along it: the buoyancy passes through
     # the axis whatever the wave, heel and trim, so GZ = -(R - KG) (z_hull . h) exactly (sin(phi) untrimmed)
-    from shiproll.hull.hydrostatics import _frames
+    from shiproll.hull.hydrostatics import heel_frames
 
     R, kg = 2.0, 1.2
     cyl = Hull.cylinder(20.0, R, n_theta=128, n_length=4)
@@ -122,7 +122,7 @@ def test_a_circular_cylinder_in_a_wave_rights_by_r_minus_kg_at_every_crest_posit
                      draught=2.5, kg=kg)
     assert abs(float(ds.trim_wave[1, 0])) > 0.04  # the crest off the middle trims it
     for i in range(3):
-        _, _, h = _frames(phi, ds.trim_wave.values[i])
+        _, _, h = heel_frames(phi, ds.trim_wave.values[i])
         np.testing.assert_allclose(ds.gz_wave.values[i], -(R - kg) * h[:, 2], rtol=2e-5)
     assert float(ds.gm_wave[0]) == pytest.approx(R - kg, rel=1e-5)  # untrimmed: the metacentre is the axis
 

@@ -104,27 +104,113 @@ def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a.b": {"a"}, "a": {"a.b"}}) is None  # a submodule importing its package
 
 
+# description -> engine -> analyses -> the hull and parametric roll -> the seaway and the criteria -> plots ->
+# command line; the package's own __init__ and its example data sit on top
+LAYERS = (("description", 0), ("engine", 1), ("analyses", 2), ("hull and parametric roll", 3),
+          ("seaway and criteria", 4), ("plotting", 5), ("command line", 6), ("package", 7))
+SHARED = {"shiproll._validation", "shiproll._metadata", "shiproll.status", "shiproll._version", "shiproll.constants"}
+
+
 def _layer(module: str) -> int:
-    if module in DESCRIPTION or module in {"shiproll._validation", "shiproll._metadata", "shiproll.status",
-                                           "shiproll._version"}:
+    if module in DESCRIPTION or module in SHARED:
         return 0
     if module.startswith("shiproll.engine") or module == "shiproll._numba_cache":
         return 1
-    if module.startswith("shiproll.cli"):
+    if module.startswith(("shiproll.hull", "shiproll.parametric")):
         return 3
+    if module.startswith(("shiproll.seaway", "shiproll.sgisc")):
+        return 4
+    if module.startswith("shiproll.plotting"):
+        return 5
+    if module.startswith("shiproll.cli"):
+        return 6
+    if module in ("shiproll", "shiproll.examples") or module.startswith("shiproll.examples."):
+        return 7
     return 2
 
 
-def test_dependencies_run_one_way():
+def _upward(edges, call_time):
+    """Imports against the layers; a result's ``.plot()`` may reach plotting at call time (the one exception)."""
     bad = []
-    for top_level_only in (True, False):
-        for m, targets in _imports(top_level_only).items():
-            for t in targets:
-                if m.startswith(t + "."):
+    for m, targets in edges.items():
+        for t in targets:
+            if m.startswith(t + ".") or (call_time and t.startswith("shiproll.plotting")):
+                continue
+            if _layer(t) > _layer(m):
+                bad.append(f"{m} -> {t}")
+    return bad
+
+
+def test_dependencies_run_one_way():
+    bad = _upward(_imports(True), False) + _upward(_imports(False), True)
+    assert not bad, ("imports against the direction description -> engine -> analyses -> hull, parametric -> "
+                     "seaway, sgisc -> plotting -> command line: " + ", ".join(bad))
+
+
+def test_the_layer_check_fails_on_an_upward_import():
+    edges = {"shiproll.hull.bem": {"shiproll.seaway.run"}, "shiproll.identify.decay": {"shiproll.plotting.records"},
+             "shiproll.simulate": {"shiproll.sgisc.assess"}}
+    assert _upward(edges, True) == ["shiproll.hull.bem -> shiproll.seaway.run", "shiproll.simulate -> shiproll.sgisc.assess"]
+    assert "shiproll.identify.decay -> shiproll.plotting.records" in _upward(edges, False)
+
+
+def _package(module: str) -> str:
+    return ".".join(module.split(".")[:2])
+
+
+def _private_imports(modules) -> list[str]:
+    """``module -> target:name`` where a private name (or a private module) is imported from another package."""
+    out = []
+    for name, path in modules.items():
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if not isinstance(node, ast.ImportFrom):
+                continue
+            for alias, target in zip(node.names, _resolve(name, path.name == "__init__.py", node)):
+                if target in SHARED or target == "shiproll._numba_cache" or _package(target) == _package(name):
                     continue
-                if _layer(t) > _layer(m):
-                    bad.append(f"{m} -> {t}")
-    assert not bad, "imports against the direction description -> engine -> analyses -> command line: " + ", ".join(bad)
+                private_module = any(p.startswith("_") for p in target.split(".")[1:] if p != "__init__")
+                if private_module or alias.name.startswith("_"):
+                    out.append(f"{name} -> {target}:{alias.name}")
+    return out
+
+
+def test_no_private_name_crosses_a_package():
+    bad = _private_imports(MODULES)
+    assert not bad, "private names imported from another package (make them public where they are shared): " + ", ".join(bad)
+
+
+def test_the_private_import_check_finds_one(tmp_path):
+    pkg = tmp_path / "shiproll" / "seaway"
+    pkg.mkdir(parents=True)
+    (pkg / "x.py").write_text("from ..simulate import _hidden\nfrom ..hull._kernels import wet_vertices\n"
+                              "from .y import _fine\n")
+    mods = {"shiproll.seaway.x": pkg / "x.py"}
+    assert _private_imports(mods) == ["shiproll.seaway.x -> shiproll.simulate:_hidden",
+                                      "shiproll.seaway.x -> shiproll.hull._kernels:wet_vertices"]
+
+
+def test_plots_are_drawn_in_plotting_only():
+    """matplotlib is imported in plotting/ and, to select the backend and save files, in the command line's
+    shared helpers; nowhere else."""
+    allowed = {"shiproll.cli._common"}
+    bad = [name for name, path in MODULES.items()
+           if not name.startswith("shiproll.plotting") and name not in allowed
+           and any(isinstance(n, (ast.Import, ast.ImportFrom)) and "matplotlib" in ast.unparse(n)
+                   for n in ast.walk(ast.parse(path.read_text())))]
+    assert not bad, f"modules drawing outside shiproll.plotting: {bad}"
+
+
+def test_knots_are_converted_once():
+    import re
+
+    from shiproll.constants import KNOT
+
+    own = [name for name, path in MODULES.items() if name != "shiproll.constants"
+           and re.search(r"0\.5144(?:44)?\d*(?!\d)", "\n".join(line.split("#")[0] for line in path.read_text().splitlines()
+                                                            if not line.lstrip().startswith(">>>")))]
+    assert not own, f"modules with a knot of their own (use shiproll.constants.KNOT): {own}"
+    assert KNOT == 1852.0 / 3600.0
 
 
 def test_the_engine_does_not_import_the_description_classes():

@@ -104,9 +104,9 @@ class SimulationResult:
 
     def excitation_values(self) -> np.ndarray:
         """``xi(t)`` at the output times [1/s^2]."""
-        from .engine.evaluate import _excitation_loop
+        from .engine.evaluate import excitation_loop
 
-        return _excitation_loop(np.ascontiguousarray(self.t), self.sys)
+        return excitation_loop(np.ascontiguousarray(self.t), self.sys)
 
     def roll_acceleration(self) -> np.ndarray:
         """Roll acceleration at the output times [rad/s^2] (zero while stuck)."""

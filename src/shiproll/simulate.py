@@ -19,7 +19,9 @@ from .result import SimulationResult
 FORMULATIONS = ("event", "ivanov", "zhuravlev")
 
 
-def _capsize_limits(model, capsize_angle):
+def capsize_limits(model, capsize_angle):
+    """``(hi, lo)``: the roll angles [rad] beyond which a run capsizes, above and below upright; the model's angles
+    of vanishing stability for None, none (infinite) for False, else the angle (or pair) given."""
     if capsize_angle is None:
         return model.vanishing_angle, model.vanishing_angle_port
     if capsize_angle is False:
@@ -176,7 +178,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
     y0, ts, t_eval, rtol, atol, max_step = _check_problem(
         model, excitation, barrier, y0, t_span, t_eval, rtol, atol, max_step, formulation)
     max_steps = count("max_steps", max_steps)
-    cap_hi, cap_lo = _capsize_limits(model, capsize_angle)
+    cap_hi, cap_lo = capsize_limits(model, capsize_angle)
     if not cap_lo < y0[0] < cap_hi:
         raise ValueError(
             f"the initial roll angle {y0[0]:.6g} rad is beyond the capsize angle ({cap_lo:.4g}, {cap_hi:.4g}) rad; "

@@ -291,7 +291,8 @@ def _run(sink, model, barrier, systems, grid, o, seeds, vscale, phase, method, s
 
 
 def _status_flags():
-    from ..ensemble.api import _status_attrs
+    from .._metadata import attrs as _attrs
+    from ..status import flag_attrs
 
-    a = _status_attrs()
+    a = {**_attrs("status"), **flag_attrs()}
     return {"flag_values": a["flag_values"], "flag_meanings": a["flag_meanings"]}

@@ -135,12 +135,12 @@ def hull(
     gz = r.gz
     np.savetxt(output / "gz.csv", np.column_stack([np.degrees(gz.heel_angle.values), gz.gz.values]),
                delimiter=",", header="heel_angle_deg,gz_m", comments="", fmt="%.10g")
-    from ..hull.bem import _to_file
+    from ..hull.bem import to_netcdf
 
-    _to_file(bem, output / "radiation.nc")
+    to_netcdf(bem, output / "radiation.nc")
     _plots(output, r, bem, h.name)
     if motions is not None:
-        _to_file(motions, output / "raos.nc")
+        to_netcdf(motions, output / "raos.nc")
     from ..scenario import roll_model_scenario
 
     text = roll_model_scenario(r, name=f"{h.name}: roll model", wave_moment=table, wave_amplitude=wave_amplitude)

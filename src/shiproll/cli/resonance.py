@@ -85,18 +85,15 @@ def sweep(
         _fail(str(exc))
     output.mkdir(parents=True, exist_ok=True)
     ds.to_netcdf(output / "sweep.nc", engine="h5netcdf")
-    import matplotlib
+    from ._common import agg, save_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    agg()
     figures = {"response_curve.png": plots.response_curve(ds, backbone_model=model, title=sc.name or None),
                "phase_curves.png": plots.phase_curves(ds), "total_inertia.png": plots.inertia_curve(ds)}
     if trace_omega:
         figures["traces.png"] = plots.traces(ds)
     for name, fig in figures.items():
-        fig.savefig(output / name, dpi=150)
-        plt.close(fig)
+        save_figure(fig, output / name)
     console.print(_sweep_table(ds))
     console.print(f"{int(ds.attrs['failed_points'])} failed and {int(ds.attrs['unsteady_points'])} unsteady points; "
                   f"results (sweep.nc, {', '.join(figures)}) in [bold]{output}[/]")

@@ -21,24 +21,18 @@ def _examples_dir() -> Path:
 
 def write_run(scenario, result, out: Path) -> dict:
     """Write ``result.nc``, ``summary.json`` and the PNG plots of one run into ``out``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     from ..plotting import simulation as plotting
+    from ._common import agg, save_figure
+
+    agg()
 
     out.mkdir(parents=True, exist_ok=True)
     result.to_netcdf(out / "result.nc")
     omega = scenario.forcing_omega()
     summary = {"case": out.name, "scenario": scenario.name, **result.summary(2 * math.pi / omega if math.isfinite(omega) else None)}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    fig = plotting.time_history(result, title=scenario.name or None)
-    fig.savefig(out / "time_history.png", dpi=150)
-    plt.close(fig)
-    fig = plotting.phase_portrait(result, title=scenario.name or None, skip=0.0)
-    fig.savefig(out / "phase_portrait.png", dpi=150)
-    plt.close(fig)
+    save_figure(plotting.time_history(result, title=scenario.name or None), out / "time_history.png")
+    save_figure(plotting.phase_portrait(result, title=scenario.name or None, skip=0.0), out / "phase_portrait.png")
     return summary
 
 

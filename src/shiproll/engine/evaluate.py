@@ -19,7 +19,7 @@ def _restoring_loop(x, sys):
 
 
 @njit(**_JIT)
-def _excitation_loop(t, sys):
+def excitation_loop(t, sys):
     out = np.empty_like(t)
     for i in range(t.size):
         out[i] = excitation(t[i], sys)
@@ -78,7 +78,7 @@ def restoring_array(phi, model):
 
 
 def excitation_array(t, excitation, model=None):
-    return _shape_like(_excitation_loop(_flat(t), _sys(model=model, excitation=excitation)), t)
+    return _shape_like(excitation_loop(_flat(t), _sys(model=model, excitation=excitation)), t)
 
 
 def modulation_array(t, phi, excitation):

@@ -112,7 +112,7 @@ def pack_systems(items, *, steps_per_period=None, period=None, phase=0.0, capsiz
     periodic only if it repeats over that period); ``phase`` [rad] is the forcing phase of the
     stroboscopic section, ``t0 = phase / omega``.
     """
-    from ..simulate import _capsize_limits
+    from ..simulate import capsize_limits
 
     if steps_per_period is not None:
         if count("steps_per_period", steps_per_period, minimum=1) < 4:
@@ -131,7 +131,7 @@ def pack_systems(items, *, steps_per_period=None, period=None, phase=0.0, capsiz
                 raise ValueError(f"period must be positive, got {Tu}; pass the sampling period in s")
             periodic = periodic and abs(Tu / T - round(Tu / T)) < 1e-9 * max(1.0, Tu / T)
             T = Tu
-        hi, lo = _capsize_limits(model, capsize_angle)
+        hi, lo = capsize_limits(model, capsize_angle)
         steps = int(steps_per_period) if steps_per_period is not None else _auto_steps(model, excitation, T)
         if steps_per_period is None and steps > MAX_AUTO_STEPS:
             raise ValueError(f"one forcing period ({T:.4g} s) spans {steps // 128} periods of the fastest motion "

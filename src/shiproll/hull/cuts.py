@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._clip import clip_below
+from .clipping import clip_below
 from .sections import Sections
 
 

@@ -63,7 +63,7 @@ def cylinder_mesh(length, radius, n_theta=64, n_length=10):
     tris.append(np.stack([np.full(n_theta, c0), np.roll(a, -1), a, a], axis=1))
     tris.append(np.stack([np.full(n_theta, c1), b, np.roll(b, -1), np.roll(b, -1)], axis=1))
     tris = np.concatenate(tris)
-    from ._clip import closed_volume
+    from .clipping import closed_volume
     from .mesh import triangulate
 
     if closed_volume(verts[triangulate(tris)]) < 0:

@@ -245,7 +245,7 @@ class Hull:
     @property
     def volume(self) -> float:
         """Volume enclosed by the whole hull [m^3]."""
-        from ._clip import closed_volume
+        from .clipping import closed_volume
 
         return closed_volume(self.triangle_vertices)
 

@@ -14,7 +14,7 @@ import warnings
 
 import numpy as np
 
-from ._clip import solve_plane_offset, submerged_sums as submerged_integrals
+from .clipping import solve_plane_offset, submerged_sums as submerged_integrals
 
 from ..constants import G
 
@@ -60,7 +60,7 @@ def hydrostatics_values(tri, draught, kg, rho=1025.0, g=G):
     )
 
 
-def _frames(phi, theta):
+def heel_frames(phi, theta):
     """Upward normal ``n``, longitudinal ``t`` and transverse ``h`` earth-horizontal directions in hull axes.
 
     Heel ``phi`` to starboard, trim ``theta`` bow down: ``n = (-sin theta, sin phi cos theta, cos phi cos theta)``.
@@ -74,7 +74,7 @@ def _frames(phi, theta):
 
 
 def _float_at(tri, phi, theta, volume):
-    n, t, h = _frames(phi, theta)
+    n, t, h = heel_frames(phi, theta)
     d = solve_plane_offset(tri, n, float(volume))
     out = submerged_integrals(tri, n, d, n * d[:, None])
     return n, t, h, d, out

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._clip import closed_volume
+from .clipping import closed_volume
 
 UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048, "in": 0.0254}
 LONGEST_SHIP = 500.0  # m; a hull longer than this is taken to be in millimetres or centimetres

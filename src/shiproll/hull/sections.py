@@ -649,7 +649,7 @@ def loft(stations: dict, *, draught, depth, n_girth=24, n_freeboard=4, form="aut
         fan = np.stack([np.full(p, c), r1, r, r], axis=1) if sign > 0 else np.stack([np.full(p, c), r, r1, r1], axis=1)
         caps.append(fan)
     tris = np.concatenate([tris] + caps)
-    from ._clip import closed_volume
+    from .clipping import closed_volume
     from .mesh import triangulate
 
     if closed_volume(verts[triangulate(tris)]) < 0:

@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..hull._kernels import wet_vertices
+from ..hull.clipping import wet_vertices
 
 NOUT = 9  # volume, u, v, w moments, waterplane area, u and v moments, v^2 and u^2 moments
 

@@ -28,8 +28,8 @@ import numpy as np
 from .._metadata import attrs
 from .._validation import finite_array, nonnegative_float, positive_float
 from .._validation import heel_angles as heel_angles_checked
-from ..hull._clip import solve_plane_offset
-from ..hull.hydrostatics import _frames, upright
+from ..hull.clipping import solve_plane_offset
+from ..hull.hydrostatics import heel_frames, upright
 from .wave_clip import refine_along_x, wave_integrals
 
 DX_PER_WAVE_LENGTH = 40  # triangles span at most lambda / 40 along x
@@ -44,7 +44,7 @@ class _Balance:
         self.length, self.free_trim, self.tol = length, free_trim, tol
 
     def state(self, phi, theta, d, crest):
-        n, t, h = (v[0] for v in _frames(np.array([phi]), np.array([theta])))
+        n, t, h = (v[0] for v in heel_frames(np.array([phi]), np.array([theta])))
         out = wave_integrals(self.tri, n, t, h, d, self.a, self.k, crest)
         return n, t, h, out
 
@@ -161,7 +161,7 @@ def gz_in_waves(hull, *, wave_length, wave_height, crest_positions, heel_angles=
     gm, it, kb = np.full(xc.size, np.nan), np.full(xc.size, np.nan), np.full(xc.size, np.nan)
     failed = 0
     angles = np.concatenate([[0.0], phi])
-    starts = solve_plane_offset(base, _frames(angles, np.zeros_like(angles))[0], vol)
+    starts = solve_plane_offset(base, heel_frames(angles, np.zeros_like(angles))[0], vol)
     up = np.full((3, xc.size), np.nan)  # the upright gz, heave, trim, reused for a heel of 0
     for j, ang in enumerate(angles):
         if j > 0 and ang == 0.0:

@@ -119,9 +119,9 @@ def assess(ship, diagram: ScatterDiagram, *, exposure, realisations, seed=0, win
     R = count("realisations", realisations)
     check_scheduler(scheduler)
     model = getattr(ship, "model", ship)
-    from ..simulate import _capsize_limits
+    from ..simulate import capsize_limits
 
-    hi, lo = _capsize_limits(model, capsize_angle)
+    hi, lo = capsize_limits(model, capsize_angle)
     ang = _angles(angles, min(hi, -lo))
     spec = dict(diagram=diagram, ship=ship, wind=wind, alpha0=float(alpha0), inertia=inertia, exposure=T,
                 realisations=R, seed=int(seed), angles=ang, capsize_angle=capsize_angle,

@@ -22,7 +22,7 @@ import xarray as xr
 from .._metadata import attrs
 from .._validation import count, finite_float, flag, nonnegative_float
 from ..ensemble import run_systems
-from ..simulate import _capsize_limits
+from ..simulate import capsize_limits
 from .case import DeadShip
 from .tabulate import harmonic_table
 
@@ -165,7 +165,7 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
     if forcing not in ("table", "harmonics"):
         raise ValueError(f"forcing must be 'table' (tabulated at the RK4 stage times) or 'harmonics', got {forcing!r}")
     model = case.model
-    hi_cap, lo_cap = _capsize_limits(model, capsize_angle)
+    hi_cap, lo_cap = capsize_limits(model, capsize_angle)
     ang = _angles(angles, min(hi_cap, -lo_cap))
     tn = 2.0 * math.pi / model.omega_n
     w_hi = max(model.omega_n, case.sea.band[1], 2.0 if case.wind is not None and case.wind.gusts else 0.0)

@@ -47,7 +47,7 @@ def check_inputs(omega, phi_a, speed, length, g):
     froude = speed / math.sqrt(g * length)
     if froude > 0.5:
         raise ValueError(f"speed {speed:g} m/s gives a Froude number of {froude:.2f} on L = {length:g} m, far "
-                         f"beyond a displacement ship: give the speed in m/s (knots * 0.514444 = "
+                         f"beyond a displacement ship: give the speed in m/s (knots * {KNOT:.6f} = "
                          f"{speed * KNOT:.3g} m/s), at the scale of the hull")
     return phi
 

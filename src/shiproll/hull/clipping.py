@@ -7,11 +7,20 @@ the cap never has to be built: volume and first moments come from the clipped tr
 for the polyhedron. The cap's area and second moments follow from the zero sums of a closed surface.
 
 All functions are vectorised over a leading axis of planes (one per heel angle).
+
+For developers
+--------------
+The one clipping module of the package: the hull's hydrostatics, its cuts and the parametric-roll wave
+integrals (:mod:`shiproll.parametric.wave_clip`) clip through it. The compiled kernels live in
+``_kernels`` (private to the hull package); :func:`wet_vertices` is the kernel primitive other compiled
+code shares, re-exported here.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from ._kernels import wet_vertices  # noqa: F401  (the shared compiled primitive)
 
 
 def _cut(a, b, sa, sb):
