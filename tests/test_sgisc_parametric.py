@@ -12,7 +12,8 @@ from shiproll.hull import Hull
 from shiproll.parametric import mathieu_chart, operating_points, gz_in_waves
 from shiproll.sgisc import (NOT_FOUND, WaveCases, assess_parametric_roll, parametric_level1,
                             parametric_level2_check1)
-from shiproll.sgisc.mathieu_case import case_stability, tongue_speeds
+from shiproll.parametric.encounter import tongue_speeds
+from shiproll.sgisc.mathieu_case import case_stability
 from shiproll.sgisc.parametric_level1 import crest_positions
 
 G = 9.81

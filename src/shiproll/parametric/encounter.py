@@ -58,6 +58,68 @@ def encounter_frequency(omega, speed, heading, g=G):
     return omega - omega**2 * np.asarray(speed, float) * np.cos(np.asarray(heading, float)) / g
 
 
+def frequency_ratio(omega, speed, heading, natural_omega, harmonic=1, g=G):
+    """The Mathieu chart's abscissa ``m |omega_e| / omega_m`` of a wave ``omega`` [rad/s] met at ``speed`` [m/s]
+    and ``heading`` [rad], for a GM swinging ``m = harmonic`` times per encounter around the natural frequency
+    ``omega_m`` [rad/s] at its mean.
+
+    Examples
+    --------
+    >>> round(float(frequency_ratio(0.5, 3.924, math.pi, 0.3)), 6)   # omega_e = 0.6 in head seas: twice 0.3
+    2.0
+    """
+    return harmonic * np.abs(encounter_frequency(omega, speed, heading, g)) / natural_omega
+
+
+def tongue_speeds(omega, target, max_speed, g=G):
+    """Speeds in ``[0, max_speed]`` [m/s] where a wave ``omega`` [rad/s] is met at the encounter frequency
+    ``target`` [rad/s], in head or following seas (the inverse of :func:`encounter_frequency`).
+
+    Examples
+    --------
+    >>> w = 0.5
+    >>> [round(u, 4) for u in tongue_speeds(w, 0.6, 20.0)]   # head seas: (0.6 - 0.5) g / 0.25
+    [3.924]
+    """
+    out = []
+    for u in ((target - omega) * g / omega**2,      # head seas: omega_e = omega + omega^2 U / g
+              (omega - target) * g / omega**2,      # following, ship slower than the waves
+              (omega + target) * g / omega**2):     # following, ship overtaking the waves
+        if 0.0 <= u <= max_speed:
+            out.append(float(u))
+    return sorted(set(out))
+
+
+def floquet_points(ratio, modulation, zeta):
+    """Floquet exponent and stability of the damped Mathieu equation at many chart points.
+
+    Parameters
+    ----------
+    ratio, modulation, zeta : array_like, broadcast together
+        Frequency ratios [1] (NaN or <= 1e-9: no point, left NaN), modulations ``h`` [1] and damping ratios [1].
+
+    Returns
+    -------
+    (exponent, stable) : ndarrays of the broadcast shape, NaN where there is no point.
+
+    Examples
+    --------
+    >>> e, s = floquet_points([2.0, 1.5], 0.3, 0.02)
+    >>> s.tolist()
+    [0.0, 1.0]
+    """
+    r, h, z = np.broadcast_arrays(*(np.asarray(x, float) for x in (ratio, modulation, zeta)))
+    shape = r.shape
+    r, h, z = (np.atleast_1d(x).ravel() for x in (r, h, z))
+    expo = np.full(r.shape, np.nan)
+    stable = np.full(r.shape, np.nan)
+    for i in np.flatnonzero(r > 1e-9):
+        ds = mathieu_chart([r[i]], [h[i]], float(z[i]))
+        expo[i] = float(ds.floquet_exponent[0, 0])
+        stable[i] = float(ds.stable[0, 0])
+    return expo.reshape(shape), stable.reshape(shape)
+
+
 def wave_frequency(wave_length, g=G):
     """Deep-water angular frequency ``sqrt(2 pi g / lambda)`` [rad/s] of a wave of length ``lambda`` [m].
 
@@ -174,14 +236,8 @@ def operating_points(wave, omega_n, *, speed, heading, zeta=0.0, g=G):
     wm = w0 * math.sqrt(gm_m / gm0)
     omega = wave_frequency(float(wave["wave_length"]), g)
     we = np.abs(encounter_frequency(omega, U[:, None], mu[None, :], g))
-    ratio = harmonic * we / wm
-    ok = ratio > 1e-9
-    expo = np.full(ratio.shape, np.nan)
-    stable = np.full(ratio.shape, np.nan)
-    for idx in zip(*np.nonzero(ok)):
-        ds = mathieu_chart([ratio[idx]], [h], float(z_at[idx[0]]))
-        expo[idx] = float(ds.floquet_exponent[0, 0])
-        stable[idx] = float(ds.stable[0, 0])
+    ratio = frequency_ratio(omega, U[:, None], mu[None, :], wm, harmonic, g)
+    expo, stable = floquet_points(ratio, h, z_at[:, None])
     dims = ("ship_speed", "wave_heading")
     out = xr.Dataset(
         {"encounter_omega": (dims, we, attrs("encounter_omega")),

@@ -16,8 +16,8 @@ import numpy as np
 
 from .._metadata import attrs
 from .._validation import positive_float
-from .encounter import encounter_frequency, gm_modulation, speeds_and_headings, wave_frequency
-from .mathieu import mathieu_chart
+from .encounter import (encounter_frequency, floquet_points, frequency_ratio, gm_modulation, speeds_and_headings,
+                        wave_frequency)
 from .wave import gz_in_waves
 from ..constants import G
 
@@ -90,13 +90,10 @@ def risk_over_headings(hull, omega_n, *, wave_length, wave_height, speed, headin
             gm_m, h, harmonic = gm_modulation(wave.gm_wave.values, crests, lam_x)
             cache[key] = (h, harmonic, w0 * math.sqrt(gm_m / float(wave.gm)))
         h, harmonic, wm = cache[key]
-        out["frequency_ratio"][:, j] = harmonic * we / wm
+        out["frequency_ratio"][:, j] = frequency_ratio(omega, U, float(m), wm, harmonic, g)
         out["modulation"][:, j] = h
         out["modulation_harmonic"][:, j] = harmonic
-    for idx in zip(*np.nonzero(out["frequency_ratio"] > 1e-9)):
-        ds = mathieu_chart([out["frequency_ratio"][idx]], [out["modulation"][idx]], float(z_at[idx[0]]))
-        out["floquet_exponent"][idx] = float(ds.floquet_exponent[0, 0])
-        out["stable"][idx] = float(ds.stable[0, 0])
+    out["floquet_exponent"], out["stable"] = floquet_points(out["frequency_ratio"], out["modulation"], z_at[:, None])
     dims = ("ship_speed", "wave_heading")
     res = xr.Dataset({k: (dims, v, attrs(k)) for k, v in out.items()},
                      coords={"ship_speed": ("ship_speed", U, attrs("ship_speed")),

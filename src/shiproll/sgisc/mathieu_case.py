@@ -23,29 +23,12 @@ import numpy as np
 from ..parametric.damping import damping_law  # noqa: F401  (the reports describe it)
 from .._validation import count, nonnegative_float, positive_float
 from ..parametric import mathieu_chart, wave_frequency
+from ..parametric.encounter import frequency_ratio, tongue_speeds  # noqa: F401  (check 2 takes them from here)
 
 from ..constants import G, KNOT
 MIN_RATIO = 0.25
 STABLE_TOL = 1e-7  # the tolerance of mathieu_chart: stable where the largest multiplier is at most 1 + tol
 HEADINGS = (0.0, math.pi)  # following, head seas
-
-
-def tongue_speeds(omega, target, service_speed, g=G):
-    """Speeds in ``[0, service_speed]`` where the encounter frequency is ``target`` [rad/s], head or following.
-
-    Examples
-    --------
-    >>> w = 0.5
-    >>> [round(u, 4) for u in tongue_speeds(w, 0.6, 20.0)]   # head seas: (0.6 - 0.5) g / 0.25
-    [3.924]
-    """
-    out = []
-    for u in ((target - omega) * g / omega**2,      # head seas: omega_e = omega + omega^2 U / g
-              (omega - target) * g / omega**2,      # following, ship slower than the waves
-              (omega + target) * g / omega**2):     # following, ship overtaking the waves
-        if 0.0 <= u <= service_speed:
-            out.append(float(u))
-    return sorted(set(out))
 
 
 def damping_line(law, how, service_speed, knot=KNOT) -> str:
@@ -174,7 +157,7 @@ def case_stability(*, gm_mean, modulation, harmonic, gm_calm, omega_n, wave_leng
     z = np.array([law(u) for u in U])
 
     def ratio_at(u, heading):
-        return m * abs(omega - omega**2 * u * math.cos(heading) / g) / wm
+        return float(frequency_ratio(omega, u, heading, wm, m, g))
 
     ratio = np.array([[ratio_at(u, b) for b in mu] for u in U])
     mult = np.full(ratio.shape, np.nan)

@@ -31,10 +31,11 @@ import numpy as np
 
 from .._metadata import attrs
 from .._validation import count, finite_float, nonnegative_float, positive_float
-from ..parametric import (encounter_frequency, gm_modulation, gz_in_waves, mathieu_chart, simulate_parametric,
+from ..parametric import (encounter_frequency, gm_modulation, gz_in_waves, simulate_parametric,
                           wave_frequency)
 from .guideline import not_found
-from .mathieu_case import HEADINGS, MIN_RATIO, tongue_speeds
+from ..parametric.encounter import floquet_points, tongue_speeds
+from .mathieu_case import HEADINGS, MIN_RATIO
 from .parametric_level1 import KNOT, crest_positions
 from .result import UNDETERMINED, CriterionResult, against_standard
 from .wave_cases import WaveCases
@@ -219,7 +220,7 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
                 if swing is None:  # does the upright grow at all at this point?
                     stable[i, a, b] = 0.0
                 else:
-                    stable[i, a, b] = float(mathieu_chart([harmonic * we / w_m], [h], mdl.zeta).stable[0, 0])
+                    stable[i, a, b] = float(floquet_points(harmonic * we / w_m, h, mdl.zeta)[1])
                 grow[i, a, b] = int(not run.capsized and stable[i, a, b] == 0.0 and still_growing(run, n_per))
         worst[i] = float(np.nanmax(amp[i])) if np.isfinite(amp[i]).any() else 0.0
         if limit is not None:
