@@ -1,0 +1,342 @@
+"""Outcome maps: capsize, impacts per period and peak roll against the excitation level, by the ensemble.
+
+For one excitation family and motor speed, every barrier angle (and no barrier) and every level ``F`` of a
+grid is one system of :func:`shiproll.ensemble.run_systems`; all of them run together in the lockstep kernel.
+Two groups of trajectories:
+
+* **from rest, waves built up** - the tank's protocol: the ship at rest at the upright, the barrier in place,
+  the moment raised in the stages of :data:`~.envelope.RAMP` (one build-up unit each), then the full moment
+  for :data:`~.envelope.SETTLE_UNITS` units of settling and :data:`~.envelope.MEASURE_UNITS` of measuring,
+  sampled 16 times per principal period. This is the protocol of the calibration, so the free row of the map
+  at the calibrated level is the reported envelope;
+* **initial conditions** - a grid of starts over the accessible range (from the barrier, or -50 deg without
+  one, to 50 deg; -3 to 3 rad/s), released into the full moment at once and run as long: which fraction
+  capsizes is the uncertainty that a finite tank record (which of the coexisting motions it shows) leaves.
+
+Per system: whether the built-up run capsizes (and when), impacts per principal period and the largest and
+smallest roll over the measuring window (turning points refined between samples by the cubic through the
+sampled angles and velocities), whether the motion repeats with the excitation's period (its period in those
+periods, 0 when it does not within eight), and the fraction of the initial conditions that capsize.
+:func:`simulated_point` runs one point of the map with :func:`shiproll.simulate` for checks.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+
+from .._metadata import attrs
+from .._validation import finite_array, count
+from ..ensemble import forcing_period, run_systems
+from ..status import CAPSIZED
+from . import paper
+from .envelope import MEASURE_UNITS, RAMP, SETTLE_UNITS, build_up_unit, settled_run
+from .families import family_excitation
+
+__all__ = ["outcome_maps", "simulated_point", "band", "map_row", "SAMPLES_PER_PERIOD"]
+
+SAMPLES_PER_PERIOD = 16   #: samples of the built-up runs per principal period
+STEPS_PER_SAMPLE = 8      #: RK4 steps per sample (128 per principal period)
+IC_ANGLES, IC_VELOCITIES = 4, 3
+IC_TOP = math.radians(50.0)
+IC_VELOCITY = 3.0
+
+
+def _rows(barriers):
+    return [None if (b is None or not np.isfinite(b)) else float(b) for b in barriers]
+
+
+def initial_conditions(barrier_angle, n_angles=IC_ANGLES, n_velocities=IC_VELOCITIES) -> np.ndarray:
+    """The grid of starts (angle [rad], velocity [rad/s]) for one barrier angle (None: no barrier).
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study.maps import initial_conditions
+    >>> y = initial_conditions(math.radians(-10))
+    >>> y.shape, bool(y[:, 0].min() > math.radians(-10))
+    ((12, 2), True)
+    """
+    lo = -IC_TOP if barrier_angle is None else barrier_angle
+    phi = lo + (IC_TOP - lo) * (np.arange(n_angles) + 0.5) / n_angles
+    vel = np.linspace(-IC_VELOCITY, IC_VELOCITY, n_velocities)
+    return np.array([(p, v) for p in phi for v in vel])
+
+
+def _turning_maxima(t, y, v):
+    """Largest value of the cubic through (t_j, y_j, v_j), (t_j+1, y_j+1, v_j+1) on each interval where the
+    velocity turns from positive to not positive (vectorised); -inf elsewhere."""
+    h = np.diff(t)
+    y0, y1, v0, v1 = y[:-1], y[1:], v[:-1], v[1:]
+    turn = (v0 > 0.0) & (v1 <= 0.0)
+    # y(s) = y0 + c1 s + c2 s^2 + c3 s^3, s in [0, 1]; y'(s) = 0 at the root of 3 c3 s^2 + 2 c2 s + c1 in (0, 1)
+    c1 = v0 * h
+    c2 = 3.0 * (y1 - y0) - (2.0 * v0 + v1) * h
+    c3 = 2.0 * (y0 - y1) + (v0 + v1) * h
+    A, B, C = 3.0 * c3, 2.0 * c2, c1
+    # y' > 0 at s = 0 and <= 0 at s = 1: exactly one root in (0, 1]; the two roots in their stable form
+    q = -0.5 * (B + np.where(B >= 0.0, 1.0, -1.0) * np.sqrt(np.maximum(B * B - 4.0 * A * C, 0.0)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r1, r2 = q / A, C / q
+    s = np.where((r1 >= 0.0) & (r1 <= 1.0), r1, r2)
+    s = np.clip(np.nan_to_num(s, nan=1.0, posinf=1.0, neginf=0.0), 0.0, 1.0)
+    val = y0 + s * (c1 + s * (c2 + s * c3))
+    return np.where(turn, np.maximum(val, np.maximum(y0, y1)), -np.inf)
+
+
+def _extremes(t, phi, v, impacts):
+    """Largest and smallest angle of a sampled record; turning points refined between samples without an impact."""
+    out = []
+    quiet = impacts[1:] == 0
+    for sign in (1.0, -1.0):
+        x, dx = sign * phi, sign * v
+        best = np.nanmax(x)
+        refined = np.where(quiet, _turning_maxima(t, x, dx), -np.inf)
+        out.append(sign * max(best, float(np.max(refined, initial=-np.inf))))
+    return out[0], out[1]
+
+
+def _period_of(sections, omega, tol=1e-3, qmax=8):
+    """Smallest q <= qmax with which the section points (angle, velocity / omega) repeat; 0 if none."""
+    z = np.column_stack([sections[:, 0], sections[:, 1] / omega])
+    n = len(z)
+    for q in range(1, qmax + 1):
+        if n <= 2 * q:
+            break
+        d = np.max(np.abs(z[q:] - z[:-q]))
+        if d < tol:
+            return q
+    return 0
+
+
+def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.BARRIER_ANGLES),
+                 restitution=paper.RESTITUTION, constant_ratio=0.0, n_angles=IC_ANGLES, n_velocities=IC_VELOCITIES,
+                 initial=True) -> xr.Dataset:
+    """Outcome maps of one excitation family at one motor speed over barrier angles and excitation levels.
+
+    Parameters
+    ----------
+    model : RollModel
+    family : str
+        A key of :data:`~.families.FAMILIES`.
+    motor_speed : float
+        [rad/s].
+    levels : array_like
+        Principal moment amplitudes ``F`` [1/s^2].
+    barriers : sequence of float or None
+        Barrier angles [rad]; None (or NaN) for no barrier.
+    restitution : float or RestitutionLaw
+        Restitution of every barrier.
+    constant_ratio : float
+        Constant moment per unit level [1] (the calibrated ``c / F``, so the excitation scales as a whole).
+    n_angles, n_velocities : int
+        Grid of initial conditions per barrier angle.
+    initial : bool
+        Run the initial-condition group too.
+
+    Returns
+    -------
+    xarray.Dataset
+        Over ``barrier_angle`` (NaN: none) and ``level``: ``capsized``, ``capsize_time``,
+        ``impacts_per_period``, ``peak_angle``, ``lowest_angle``, ``response_period``; with ``initial``,
+        ``capsize_fraction`` over the initial conditions.
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study import paper_model
+    >>> from shiproll.tank_study.maps import outcome_maps
+    >>> ds = outcome_maps(paper_model(), "single", 2.4, [8.0], barriers=[math.radians(-10)], initial=False)
+    >>> float(ds.impacts_per_period[0, 0])
+    1.0
+    """
+    levels = finite_array("levels", np.atleast_1d(levels))
+    rows = _rows(barriers)
+    n_angles, n_velocities = count("n_angles", n_angles), count("n_velocities", n_velocities)
+    w1 = 2.0 * motor_speed
+    T1 = 2.0 * math.pi / w1
+    unit = build_up_unit(family, motor_speed)
+    T_common, periodic = forcing_period(model, family_excitation(family, motor_speed, 1.0))
+    q_common = int(round(T_common / T1)) if periodic else 1
+    items, grid = [], []
+    for b in rows:
+        for F in levels:
+            items.append((model, family_excitation(family, motor_speed, F, constant_ratio * F), paper.barrier(b, restitution)))
+            grid.append((b, F))
+    n_sys = len(items)
+    shape = (len(rows), len(levels))
+
+    # ---- from rest, the waves built up in stages
+    alive = np.arange(n_sys)
+    y = np.zeros((n_sys, 2))
+    cap_time = np.full(n_sys, np.nan)
+    t = 0.0
+    steps_unit = int(round(unit / T1)) * SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE
+    for s in RAMP:
+        stage = [(m, family_excitation(family, motor_speed, s * F, s * constant_ratio * F), bar)
+                 for (m, _, bar), (_, F) in zip(items, grid)]
+        ds = run_systems(stage, y0=y[alive], system=alive, periods=1, period=unit, steps_per_period=steps_unit,
+                         phase=w1 * t)
+        st = ds.status.values
+        cap = st == CAPSIZED
+        cap_time[alive[cap]] = t + ds.stop_time.values[cap]
+        keep = ~cap
+        y[alive[keep]] = np.column_stack([ds.roll_angle.values[keep, -1], ds.roll_velocity.values[keep, -1]])
+        alive = alive[keep]
+        t += unit
+    full_units = SETTLE_UNITS + MEASURE_UNITS
+    n_samples = int(round(full_units * unit / T1)) * SAMPLES_PER_PERIOD
+    ds = run_systems(items, y0=y[alive], system=alive, periods=n_samples, period=T1 / SAMPLES_PER_PERIOD,
+                     steps_per_period=STEPS_PER_SAMPLE, phase=w1 * t)
+    st = ds.status.values
+    cap = st == CAPSIZED
+    cap_time[alive[cap]] = t + ds.stop_time.values[cap]
+    ipp = np.full(n_sys, np.nan)
+    peak = np.full(n_sys, np.nan)
+    low = np.full(n_sys, np.nan)
+    rper = np.full(n_sys, -1, np.int64)
+    start = int(round(SETTLE_UNITS * unit / T1)) * SAMPLES_PER_PERIOD
+    n_meas = n_samples - start
+    tt = T1 / SAMPLES_PER_PERIOD * np.arange(n_samples + 1)
+    phi_all, v_all, imp_all = ds.roll_angle.values, ds.roll_velocity.values, ds.impact_count.values
+    for k, i in enumerate(alive):
+        if cap[k]:
+            continue
+        ph, v, imp = phi_all[k, start:], v_all[k, start:], imp_all[k, start:]
+        ipp[i] = imp[1:].sum() / (n_meas / SAMPLES_PER_PERIOD)
+        peak[i], low[i] = _extremes(tt[start:], ph, v, imp)
+        sec = np.column_stack([ph[::SAMPLES_PER_PERIOD * q_common], v[::SAMPLES_PER_PERIOD * q_common]])
+        rper[i] = _period_of(sec, w1)
+
+    def grid_of(x):
+        return x.reshape(shape)
+
+    angle = np.array([np.nan if b is None else b for b in rows])
+    out = xr.Dataset(
+        {
+            "capsized": (("barrier_angle", "level"), grid_of(np.isfinite(cap_time)),
+                         {"long_name": "capsized from rest with the waves built up", "units": "1"}),
+            "capsize_time": (("barrier_angle", "level"), grid_of(cap_time), attrs("capsize_time")),
+            "impacts_per_period": (("barrier_angle", "level"), grid_of(ipp),
+                                   {"long_name": "impacts per principal wave period over the measuring window",
+                                    "units": "1"}),
+            "peak_angle": (("barrier_angle", "level"), grid_of(peak),
+                           {"long_name": "largest roll angle over the measuring window", "units": "rad"}),
+            "lowest_angle": (("barrier_angle", "level"), grid_of(low),
+                             {"long_name": "smallest roll angle over the measuring window", "units": "rad"}),
+            "response_period": (("barrier_angle", "level"), grid_of(rper),
+                                {"long_name": "period of the settled motion in periods of the excitation "
+                                              "(0: not periodic within 8; -1: capsized)", "units": "1"}),
+        },
+        coords={"barrier_angle": ("barrier_angle", angle, {"long_name": "barrier angle (NaN: no barrier)",
+                                                           "units": "rad"}),
+                "level": ("level", levels, {"long_name": "principal moment amplitude per unit inertia",
+                                            "units": "1/s^2"})},
+        attrs={"family": family, "motor_speed": motor_speed, "constant_ratio": constant_ratio,
+               "build_up_unit": unit, "excitation_period": T_common if periodic else T1,
+               "measured_periods": n_meas / SAMPLES_PER_PERIOD,
+               "method": "sr.ensemble.run_systems, lockstep RK4 at 128 steps per principal period"},
+    )
+    if initial:
+        ics = [initial_conditions(b, n_angles, n_velocities) for b in rows]
+        n_ic = len(ics[0])
+        y0 = np.concatenate([np.tile(ics[r], (len(levels), 1)) for r in range(len(rows))])
+        system = np.repeat(np.arange(n_sys), n_ic)
+        total = int(round((len(RAMP) + full_units) * unit / T1))
+        di = run_systems(items, y0=y0, system=system, periods=total, period=T1,
+                         steps_per_period=SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE)
+        frac = (di.status.values == CAPSIZED).reshape(n_sys, n_ic).mean(axis=1)
+        out["capsize_fraction"] = (("barrier_angle", "level"), grid_of(frac),
+                                   {"long_name": f"fraction of {n_ic} initial conditions that capsize", "units": "1"})
+    return out
+
+
+def simulated_point(model, family, motor_speed, level, barrier_angle=None, *, restitution=paper.RESTITUTION,
+                    constant_ratio=0.0) -> dict:
+    """One point of the map (from rest, waves built up) by :func:`shiproll.simulate`, for checking the ensemble.
+
+    Returns
+    -------
+    dict
+        ``capsized``, ``impacts_per_period``, ``peak_angle`` [rad], ``lowest_angle`` [rad].
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study import paper_model
+    >>> from shiproll.tank_study.maps import simulated_point
+    >>> p = simulated_point(paper_model(), "single", 2.4, 8.0, math.radians(-10))
+    >>> p["capsized"], p["impacts_per_period"]
+    (False, 1.0)
+    """
+    bar = paper.barrier(barrier_angle, restitution)
+    res, t_full = settled_run(model, family, motor_speed, level, constant_ratio * level, bar)
+    if res is None:
+        return {"capsized": True, "impacts_per_period": math.nan, "peak_angle": math.nan, "lowest_angle": math.nan}
+    unit = build_up_unit(family, motor_speed)
+    T1 = math.pi / motor_speed
+    t_meas = t_full + SETTLE_UNITS * unit
+    inside = res.t >= t_meas
+    times = np.asarray(res.impacts["time"]) if len(res.impacts) else np.empty(0)
+    n_imp = int(np.count_nonzero(times > t_meas))
+    periods = round((res.t[-1] - t_meas) / T1)
+    return {"capsized": False, "impacts_per_period": n_imp / periods,
+            "peak_angle": float(res.phi[inside].max()), "lowest_angle": float(res.phi[inside].min())}
+
+
+def map_row(ds, barrier_angle):
+    """The row of an outcome map at ``barrier_angle`` [rad] (None: the free row).
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study.maps import map_row, outcome_maps  # doctest: +SKIP
+    """
+    angles = ds.barrier_angle.values
+    if barrier_angle is None or not np.isfinite(barrier_angle):
+        hit = np.flatnonzero(np.isnan(angles))
+    else:
+        hit = np.flatnonzero(np.abs(angles - barrier_angle) < 1e-9)
+    if hit.size == 0:
+        what = "no barrier" if barrier_angle is None else f"barrier angle {math.degrees(barrier_angle):g} deg"
+        raise ValueError(f"the map has no row for {what}; its rows are {np.degrees(angles).round(6).tolist()} deg")
+    return ds.isel(barrier_angle=int(hit[0]))
+
+
+def band(ds, barrier_angle, *, free=None) -> list[tuple[float, float]]:
+    """Level intervals [1/s^2] where the built-up run at ``barrier_angle`` survives with one impact per period
+    and a smaller peak than the free roll at the same level: ``[(first level, last level), ...]``.
+
+    ``free`` is the no-barrier row's peak (default: the map's NaN row).
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study import paper_model
+    >>> from shiproll.tank_study.maps import band, outcome_maps
+    >>> ds = outcome_maps(paper_model(), "single", 2.4, [4.0, 8.0, 16.0], initial=False,
+    ...                   barriers=[None, math.radians(-10)])
+    >>> band(ds, math.radians(-10))
+    [(4.0, 8.0)]
+    """
+    row = map_row(ds, barrier_angle)
+    if free is None:
+        free_row = map_row(ds, None)
+        free = free_row.peak_angle.values
+        free_cap = free_row.capsized.values
+    else:
+        free_cap = np.zeros(ds.sizes["level"], bool)
+    ok = ((~row.capsized.values) & (np.abs(row.impacts_per_period.values - 1.0) < 0.05)
+          & ((row.peak_angle.values < free) | free_cap))
+    levels = ds.level.values
+    out, start = [], None
+    for k, flag in enumerate(ok):
+        if flag and start is None:
+            start = k
+        if (not flag or k == len(ok) - 1) and start is not None:
+            end = k if flag else k - 1
+            out.append((float(levels[start]), float(levels[end])))
+            start = None
+    return out
