@@ -14,3 +14,7 @@ from .envelope import EnvelopeFit, calibrate, settled_envelope, single_frequency
 
 __all__ = ["paper_model", "restoring_shape", "FAMILIES", "family_excitation", "wave_reading", "breaking_ceiling",
            "EnvelopeFit", "calibrate", "settled_envelope", "single_frequency_check"]
+from .maps import outcome_maps, simulated_point
+from .study import StudyResult, run_study
+
+__all__ += ["outcome_maps", "simulated_point", "StudyResult", "run_study"]

@@ -35,7 +35,7 @@ from . import paper
 from .envelope import MEASURE_UNITS, RAMP, SETTLE_UNITS, build_up_unit, settled_run
 from .families import family_excitation
 
-__all__ = ["outcome_maps", "simulated_point", "band", "map_row", "SAMPLES_PER_PERIOD"]
+__all__ = ["outcome_maps", "simulated_point", "band", "band_mask", "band_edges", "map_row", "SAMPLES_PER_PERIOD"]
 
 SAMPLES_PER_PERIOD = 16   #: samples of the built-up runs per principal period
 STEPS_PER_SAMPLE = 8      #: RK4 steps per sample (128 per principal period)
@@ -305,6 +305,26 @@ def map_row(ds, barrier_angle):
     return ds.isel(barrier_angle=int(hit[0]))
 
 
+def band_mask(ds, barrier_angle, *, free=None) -> np.ndarray:
+    """Per level of the map: whether the built-up run at ``barrier_angle`` survives with one impact per period
+    (within 0.05) and a smaller peak than the free roll (``free``: the free row's peak, default the map's).
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study.maps import band_mask   # doctest: +SKIP
+    """
+    row = map_row(ds, barrier_angle)
+    if free is None:
+        free_row = map_row(ds, None)
+        free = free_row.peak_angle.values
+        free_cap = free_row.capsized.values
+    else:
+        free_cap = np.zeros(ds.sizes["level"], bool)
+    return ((~row.capsized.values) & (np.abs(row.impacts_per_period.values - 1.0) < 0.05)
+            & ((row.peak_angle.values < free) | free_cap))
+
+
 def band(ds, barrier_angle, *, free=None) -> list[tuple[float, float]]:
     """Level intervals [1/s^2] where the built-up run at ``barrier_angle`` survives with one impact per period
     and a smaller peak than the free roll at the same level: ``[(first level, last level), ...]``.
@@ -321,15 +341,7 @@ def band(ds, barrier_angle, *, free=None) -> list[tuple[float, float]]:
     >>> band(ds, math.radians(-10))
     [(4.0, 8.0)]
     """
-    row = map_row(ds, barrier_angle)
-    if free is None:
-        free_row = map_row(ds, None)
-        free = free_row.peak_angle.values
-        free_cap = free_row.capsized.values
-    else:
-        free_cap = np.zeros(ds.sizes["level"], bool)
-    ok = ((~row.capsized.values) & (np.abs(row.impacts_per_period.values - 1.0) < 0.05)
-          & ((row.peak_angle.values < free) | free_cap))
+    ok = band_mask(ds, barrier_angle, free=free)
     levels = ds.level.values
     out, start = [], None
     for k, flag in enumerate(ok):
@@ -339,4 +351,68 @@ def band(ds, barrier_angle, *, free=None) -> list[tuple[float, float]]:
             end = k if flag else k - 1
             out.append((float(levels[start]), float(levels[end])))
             start = None
+    return out
+
+
+def band_edges(model, family, motor_speed, barrier_angle, coarse, *, restitution=paper.RESTITUTION,
+               constant_ratio=0.0, refine=16) -> list[dict]:
+    """Edges of each band of :func:`band` at ``barrier_angle``, refined on a finer grid of levels.
+
+    Between the last coarse level inside a band and the first outside, ``refine`` levels are run again (with the
+    free row, by the ensemble); the edge is the outermost fine level inside and its resolution the fine step.
+
+    Parameters
+    ----------
+    coarse : xarray.Dataset
+        A map of :func:`outcome_maps` with the free row and the ``barrier_angle`` row.
+    Other parameters
+        As for :func:`outcome_maps`.
+
+    Returns
+    -------
+    list of dict
+        Per band: ``lower``, ``upper`` [1/s^2], ``lower_resolution``, ``upper_resolution`` [1/s^2] (NaN where
+        the band reaches the end of the grid), ``ended_by`` (what the first level above the band shows:
+        ``"capsize"``, ``"impacts"``, ``"peak above the free roll"`` or ``"end of grid"``).
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.tank_study import paper_model
+    >>> from shiproll.tank_study.maps import band_edges, outcome_maps
+    >>> b = math.radians(-10)
+    >>> ds = outcome_maps(paper_model(), "single", 2.4, [4.0, 8.0, 16.0], barriers=[None, b], initial=False)
+    >>> e = band_edges(paper_model(), "single", 2.4, b, ds, refine=4)[0]
+    >>> e["ended_by"], round(e["upper_resolution"], 3)
+    ('capsize', 1.6)
+    """
+    levels = coarse.level.values
+    out = []
+    for lo, hi in band(coarse, barrier_angle):
+        i_lo, i_hi = int(np.flatnonzero(levels == lo)[0]), int(np.flatnonzero(levels == hi)[0])
+        edge = {"lower": lo, "upper": hi, "lower_resolution": math.nan, "upper_resolution": math.nan,
+                "ended_by": "end of grid"}
+        for side, i_in, i_out in (("lower", i_lo, i_lo - 1), ("upper", i_hi, i_hi + 1)):
+            if not 0 <= i_out < len(levels):
+                continue
+            fine = np.linspace(levels[i_in], levels[i_out], refine + 2)
+            ds = outcome_maps(model, family, motor_speed, fine, barriers=[None, barrier_angle],
+                              restitution=restitution, constant_ratio=constant_ratio, initial=False)
+            inside = band_mask(ds, barrier_angle)
+            k = int(np.flatnonzero(~inside)[0]) - 1 if not inside.all() else len(fine) - 1
+            edge[side] = float(fine[max(k, 0)])
+            edge[f"{side}_resolution"] = float(abs(fine[1] - fine[0]))
+            if side == "upper":
+                j = min(k + 1, len(fine) - 1)
+                row, free = map_row(ds, barrier_angle), map_row(ds, None)
+                if bool(row.capsized[j]):
+                    edge["ended_by"] = "capsize"
+                elif abs(float(row.impacts_per_period[j]) - 1.0) >= 0.05:
+                    edge["ended_by"] = "impacts"
+                else:
+                    edge["ended_by"] = "peak above the free roll"
+                edge["upper_peak"] = float(row.peak_angle[max(k, 0)])
+                edge["upper_free_peak"] = float(free.peak_angle[max(k, 0)])
+                edge["upper_free_lowest"] = float(free.lowest_angle[max(k, 0)])
+        out.append(edge)
     return out
