@@ -10,7 +10,7 @@ from shiproll.cli import app
 from shiproll.cli._common import parse_range
 
 EXPECTED = {"simulate", "demo", "tank", "analyze", "identify", "sweep", "herm", "verify", "basins", "erosion",
-            "bifurcation", "hull", "seaway", "sgisc"}
+            "bifurcation", "hull", "seaway", "sgisc", "tank-study"}
 
 
 def _names():

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import typer
 
-from . import global_dynamics, hull, identify, records, resonance, run, seaway, sgisc
+from . import global_dynamics, hull, identify, records, resonance, run, seaway, sgisc, tank_study
 
 app = typer.Typer(
     help="Ship roll dynamics: impacts against a barrier, sticking, capsize, resonance. "
@@ -22,7 +22,7 @@ app = typer.Typer(
     rich_markup_mode=None,
 )
 
-COMMAND_MODULES = (run, records, identify, resonance, global_dynamics, hull, seaway, sgisc)
+COMMAND_MODULES = (run, records, identify, resonance, global_dynamics, hull, seaway, sgisc, tank_study)
 for _module in COMMAND_MODULES:
     _module.register(app)
 

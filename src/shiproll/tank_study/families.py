@@ -35,8 +35,8 @@ __all__ = ["FAMILIES", "family_excitation", "second_component", "wave_reading", 
 #: family key -> description
 FAMILIES = {
     "single": "single frequency",
-    "sloshing": "two components, the second at the tank's 4.4 rad/s mode",
-    "calibrated": "the calibrated excitation (reflected component 0.4 rad/s above), scaled",
+    "sloshing": "principal wave and the tank's 4.4 rad/s mode",
+    "calibrated": "principal wave and a reflected component 0.4 rad/s above (the calibrated excitation)",
 }
 #: the two readings of h in the slope formula: key -> words
 READINGS = {"amplitude": "h the wave amplitude (as the paper says): k a = 2 pi h / lambda",

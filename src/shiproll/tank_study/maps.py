@@ -30,7 +30,7 @@ import xarray as xr
 from .._metadata import attrs
 from .._validation import finite_array, count
 from ..ensemble import forcing_period, run_systems
-from ..status import CAPSIZED
+from ..status import CAPSIZED, DONE
 from . import paper
 from .envelope import MEASURE_UNITS, RAMP, SETTLE_UNITS, build_up_unit, settled_run
 from .families import family_excitation
@@ -172,6 +172,7 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
     alive = np.arange(n_sys)
     y = np.zeros((n_sys, 2))
     cap_time = np.full(n_sys, np.nan)
+    failed = np.zeros(n_sys, np.int64)   # the status of a run that neither finished nor capsized
     t = 0.0
     steps_unit = int(round(unit / T1)) * SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE
     for s in RAMP:
@@ -182,7 +183,9 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
         st = ds.status.values
         cap = st == CAPSIZED
         cap_time[alive[cap]] = t + ds.stop_time.values[cap]
-        keep = ~cap
+        bad = (st != DONE) & ~cap
+        failed[alive[bad]] = st[bad]
+        keep = ~cap & ~bad
         y[alive[keep]] = np.column_stack([ds.roll_angle.values[keep, -1], ds.roll_velocity.values[keep, -1]])
         alive = alive[keep]
         t += unit
@@ -193,6 +196,8 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
     st = ds.status.values
     cap = st == CAPSIZED
     cap_time[alive[cap]] = t + ds.stop_time.values[cap]
+    bad = (st != DONE) & ~cap
+    failed[alive[bad]] = st[bad]
     ipp = np.full(n_sys, np.nan)
     peak = np.full(n_sys, np.nan)
     low = np.full(n_sys, np.nan)
@@ -202,11 +207,13 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
     tt = T1 / SAMPLES_PER_PERIOD * np.arange(n_samples + 1)
     phi_all, v_all, imp_all = ds.roll_angle.values, ds.roll_velocity.values, ds.impact_count.values
     for k, i in enumerate(alive):
-        if cap[k]:
+        if cap[k] or bad[k]:
             continue
         ph, v, imp = phi_all[k, start:], v_all[k, start:], imp_all[k, start:]
         ipp[i] = imp[1:].sum() / (n_meas / SAMPLES_PER_PERIOD)
         peak[i], low[i] = _extremes(tt[start:], ph, v, imp)
+        if imp[1:].any():   # an impact is the ship at the barrier: that is the smallest angle
+            low[i] = min(low[i], grid[i][0])
         sec = np.column_stack([ph[::SAMPLES_PER_PERIOD * q_common], v[::SAMPLES_PER_PERIOD * q_common]])
         rper[i] = _period_of(sec, w1)
 
@@ -226,6 +233,9 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
                            {"long_name": "largest roll angle over the measuring window", "units": "rad"}),
             "lowest_angle": (("barrier_angle", "level"), grid_of(low),
                              {"long_name": "smallest roll angle over the measuring window", "units": "rad"}),
+            "failed": (("barrier_angle", "level"), grid_of(failed),
+                       {"long_name": "status of a run from rest that neither finished nor capsized (0: none)",
+                        "units": "1", "flag_meanings": "see shiproll.ensemble.STATUS_MEANINGS"}),
             "response_period": (("barrier_angle", "level"), grid_of(rper),
                                 {"long_name": "period of the settled motion in periods of the excitation "
                                               "(0: not periodic within 8; -1: capsized)", "units": "1"}),

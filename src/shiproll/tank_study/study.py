@@ -41,6 +41,10 @@ def _deg(x):
     return math.degrees(x)
 
 
+def _span(a, b):
+    return f"at F = {a:.2f}" if a == b else f"at F = {a:.2f} .. {b:.2f}"
+
+
 def _intervals(levels, mask):
     out, start = [], None
     for k, flag in enumerate(mask):
@@ -133,8 +137,8 @@ class StudyResult:
                        f"period, the largest roll between 40 deg and the free maximum) for "
                        f"{'no excitation family' if not meets else 'the family ' + ', '.join(meets)}; it is "
                        "shown " +
-                       "; ".join(f"by the {FAMILIES[f]} " + (" and ".join(f"at F = {a:.2f} .. {b:.2f}" for a, b in w)
-                                                               if w else "at no level")
+                       "; ".join(f"with the {FAMILIES[f]} " + (" and ".join(_span(a, b) for a, b in w)
+                                                                 if w else "at no level")
                                  for f, w in w40.items()) + ".")
         c = self.check
         out.append(f"The free roll of 56 deg needs a single {c['omega']:g} rad/s moment of {c['simulated']:.3f} 1/s^2 "
@@ -317,7 +321,7 @@ class StudyResult:
                         extra += (f"; surviving impact motions: {int(np.sum(per == 1))} levels period-1, "
                                   f"{int(np.sum(per > 1))} period-q > 1, {int(np.sum(per == 0))} not periodic")
                 rows.append([f"{speed:g}", str(deg), REPORTED[key], "; ".join(outs),
-                             (", ".join(f"F = {a:.1f} .. {b:.1f}" for a, b in w) if w else "none") + extra,
+                             (", ".join(_span(a, b)[3:] for a, b in w) if w else "none") + extra,
                              ", ".join(free) if free else "-"])
         return rows
 
@@ -344,7 +348,7 @@ def _band_row(b):
     in_txt = "yes" if all(inside) else ("no" if not any(inside) else f"{sum(inside)} of {n} seeds")
     lv = [x for x in l40 if x]
     l40_txt = (f"F = {min(min(x) for x in lv):.1f} .. {max(max(x) for x in lv):.1f}" if lv else "none")
-    uniq = sorted(set(edges))
+    uniq = list(dict.fromkeys(edges))
     edge_txt = "; ".join(uniq[:2]) + (f" (and {len(uniq) - 2} more seeds)" if len(uniq) > 2 else "") if uniq else "none"
     return (f"| {v.group} | {v.label} | {f.level:.2f} +/- {f.level_sd:.2f} | {edge_txt} | {in_txt} | {l40_txt} | "
             f"{sorted(set(at))[0] if len(set(at)) == 1 else '; '.join(sorted(set(at)))} |")
@@ -417,7 +421,7 @@ def run_study(*, speeds=paper.MOTOR_SPEEDS, families=tuple(FAMILIES), step=0.5, 
     fits, readings, maps, edges, windows, at_env, dwell = {}, {}, {}, {}, {}, {}, {}
     for speed in speeds:
         for fam in families:
-            say(f"calibrating the {FAMILIES[fam]} excitation to the free envelope at motor speed {speed:g} rad/s")
+            say(f"calibrating the level and mean to the free envelope: {FAMILIES[fam]}, motor speed {speed:g} rad/s")
             fits[(fam, speed)] = calibrate(model, fam, speed)
         f = fits.get(("single", speed)) or calibrate(model, "single", speed)
         w = 2.0 * speed
