@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import sys
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,59 @@ import calibration as cal  # noqa: E402
 
 BARRIERS_DEG = (-40, -30, -20, -10)
 RUN_LENGTH = 60.0  # s, as the demo always ran
+#: one sentence of the consistency study (shiproll.tank_study) per case: (motor speed, barrier angle [deg])
+FINDINGS = {
+    (2.4, None): (
+        'this free roll needs a single 4.8 rad/s moment of 14.46 1/s^2 (simulated; harmonic balance 14.46), a'
+        ' wave slope k a of 1.64 rad with h the wave amplitude as the paper says (0.82 rad with pi h / lambda'
+        ' read as the slope), while a wave that does not break caps the free roll at 19 or 37 deg.'
+    ),
+    (2.4, -40): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' with the largest roll between 40 and 58 deg appears only near F = 8.5 1/s^2 (single frequency), '
+        'where the free roll is about +/-40 deg.'
+    ),
+    (2.4, -30): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' without capsize needs F = 6.0 .. 9.5 1/s^2 (single frequency), where the free roll reaches only '
+        'about +/-44 deg.'
+    ),
+    (2.4, -20): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' without capsize needs F = 4.0 .. 9.5 1/s^2 (single frequency), where the free roll reaches only '
+        'about +/-44 deg.'
+    ),
+    (2.4, -10): (
+        'the band of one impact per period without capsize ends at F = 13.26 1/s^2 (single frequency, '
+        "resolved to 0.03), 3.8 standard errors below the 14.49 1/s^2 of the free envelope; with the tank's "
+        '4.4 rad/s mode as the second component the case survives at its envelope level, but 67 % of the '
+        'initial conditions capsize.'
+    ),
+    (2.8, None): (
+        'this free roll needs a single 5.6 rad/s moment of 23.86 1/s^2, a wave slope k a of 2.71 rad with h '
+        'the wave amplitude as the paper says (1.35 rad with pi h / lambda read as the slope), while a wave '
+        'that does not break caps the free roll at 12 or 25 deg.'
+    ),
+    (2.8, -40): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' with the largest roll between 40 and 57 deg appears only near F = 13.5 1/s^2 (single frequency), '
+        'where the free roll is about +/-40 deg.'
+    ),
+    (2.8, -30): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' without capsize needs F = 9.5 .. 11.5 1/s^2 (single frequency), where the free roll reaches only '
+        'about +/-35 deg.'
+    ),
+    (2.8, -20): (
+        'at the level of the free envelope every excitation family tried capsizes here; one impact per period'
+        ' without capsize needs F = 6.5 .. 11.0 1/s^2 (single frequency), where the free roll reaches only '
+        'about +/-34 deg.'
+    ),
+    (2.8, -10): (
+        'at the level of the free envelope every excitation family tried capsizes here; no level gives one '
+        'impact per period without capsize and a peak below the free roll.'
+    ),
+}
 
 TEMPLATE = """\
 # Tank set-up of the reference experiments (Grace, Ibrahim & Pilipchuk 2011, Part II): a ship
@@ -47,6 +101,7 @@ TEMPLATE = """\
 # (steepness {steep:.3f}; waves break near {limit:.3f}): no tank wave is that steep, so alpha0 >= {a_break:.2f} even
 # for a breaking wave (see the user guide, "Reproducing the reference tank experiments").
 # The run starts on the settled response at a starboard turning point (the waves built up over {ramp} beats).
+{finding}
 name = "{name}"
 description = "omega_n 4.2 rad/s, zeta 0.14, a 0.05, M_f 0.84 1/s^2, capsize at 82 deg{e_words}; waves at {w1:g} rad/s (wave maker at {speed:g} rad/s) plus a reflected component at {w2:g} rad/s, calibrated excitation"
 
@@ -118,7 +173,13 @@ def render(fit, angle=None):
         w2=p["omega_2"], h2=round(p["reflection_ratio"] * cal.H1, 6),
         barrier_block="" if angle is None else BARRIER_BLOCK.format(angle=angle),
         t0=t0, run=RUN_LENGTH, phi0=phi0, phase1=shifted_phase(p["omega_1"], 0.0, t0),
-        phase2=shifted_phase(p["omega_2"], p["reflected_phase_deg"], t0))
+        phase2=shifted_phase(p["omega_2"], p["reflected_phase_deg"], t0), finding=finding_lines(speed, angle))
+
+
+def finding_lines(speed, angle) -> str:
+    """The case's sentence of the consistency study as comment lines."""
+    text = "Consistency study (shiproll tank-study, see the user guide): " + FINDINGS[(speed, angle)]
+    return "\n".join("# " + line for line in textwrap.wrap(text, 110))
 
 
 def shifted_phase(omega, phase_deg, t0):

@@ -27,7 +27,7 @@ def _marks(ax, ds, label=True):
             ax.axvline(ds.attrs[key], color="k", lw=0.9, ls=style, label=words if label else None)
 
 
-def outcome_map(ds, axes=None, title=None):
+def outcome_map(ds, axes=None, title=None, legend=True):
     """Capsize, impacts per period and peak roll against the excitation level, one line per barrier angle.
 
     Parameters
@@ -37,6 +37,10 @@ def outcome_map(ds, axes=None, title=None):
         breaking ceilings, where present, are marked).
     axes : sequence of 3 Axes, optional
     title : str, optional
+    legend : bool
+        Draw the legend in the lowest axes (False: leave it to the caller, e.g. one legend for a grid).
+
+    A triangle above the top axes marks the first level at which the run from rest capsizes.
 
     Examples
     --------
@@ -74,9 +78,8 @@ def outcome_map(ds, axes=None, title=None):
     for i, a in enumerate(axes):
         _marks(a, ds, label=(i == 2))
         a.grid(alpha=0.3)
-    axes[2].legend(fontsize=7, ncols=2, loc="upper left", frameon=False)
-    axes[0].text(0.99, 0.5, "triangle: first level at which the run from rest capsizes", transform=axes[0].transAxes,
-                 ha="right", va="center", fontsize=7, color="0.3")
+    if legend:
+        axes[2].legend(fontsize=7, ncols=2, loc="upper left", frameon=False)
     if title:
         axes[0].set_title(title)
     return fig
@@ -84,6 +87,9 @@ def outcome_map(ds, axes=None, title=None):
 
 def band_chart(rows, ax=None, title=None):
     """The band of one impact per period at -10 deg for each variant, with its calibrated level.
+
+    Bars: levels with one impact per period, no capsize and a peak below the free roll; dots: the level of the
+    free envelope with its standard error.
 
     Parameters
     ----------
@@ -109,9 +115,6 @@ def band_chart(rows, ax=None, title=None):
     ax.invert_yaxis()
     ax.set_xlabel("principal moment amplitude F [1/s^2]")
     ax.grid(alpha=0.3, axis="x")
-    ax.text(0.99, 0.01, "bar: one impact per period, no capsize, peak below the free roll (-10 deg)\n"
-            "dot: level of the free envelope, +/- its standard error", transform=ax.transAxes, ha="right",
-            va="bottom", fontsize=6.5, color="0.3")
     if title:
         ax.set_title(title)
     return fig

@@ -27,7 +27,7 @@ from ..simulate import simulate
 from . import paper
 from .families import FAMILIES, family_excitation, second_component
 
-__all__ = ["RAMP", "EnvelopeFit", "build_up_unit", "settled_envelope", "calibrate", "single_frequency_check"]
+__all__ = ["RAMP", "EnvelopeFit", "build_up_unit", "built_up_record", "settled_envelope", "calibrate", "single_frequency_check"]
 
 #: the build-up of the waves: fraction of the moment in each stage (one build-up unit each), then the full moment
 RAMP = (0.5, 0.75, 0.9)
@@ -66,6 +66,32 @@ def settled_run(model, family, motor_speed, level, constant=0.0, barrier=None, *
     res = simulate(model, family_excitation(family, motor_speed, level, constant), barrier=barrier, y0=y,
                    t_span=(t, t + units * unit), t_eval=t_eval, **_SIM)
     return (None if res.capsized or res.status != 0 else res), t
+
+
+def built_up_record(model, family, motor_speed, level, constant=0.0, barrier=None, *,
+                    units=SETTLE_UNITS + MEASURE_UNITS):
+    """``(t [s], phi [rad], capsize_time [s] or NaN)``: the whole run from rest, build-up included, to its end or
+    its capsize (every step and event kept).
+
+    Examples
+    --------
+    >>> from shiproll.tank_study import paper_model
+    >>> from shiproll.tank_study.envelope import built_up_record
+    >>> t, phi, tc = built_up_record(paper_model(), "single", 2.4, 20.0)
+    >>> bool(tc < t[-1] + 1e-9)
+    True
+    """
+    unit = build_up_unit(family, motor_speed)
+    t, y, ts, ps = 0.0, (0.0, 0.0), [], []
+    for s, length in [(r, unit) for r in RAMP] + [(1.0, units * unit)]:
+        res = simulate(model, family_excitation(family, motor_speed, s * level, s * constant), barrier=barrier, y0=y,
+                       t_span=(t, t + length), **_SIM)
+        ts.append(res.t)
+        ps.append(res.phi)
+        if res.capsized or res.status != 0:
+            return np.concatenate(ts), np.concatenate(ps), float(res.capsize_time) if res.capsized else math.nan
+        t, y = t + length, (float(res.phi[-1]), float(res.dphi[-1]))
+    return np.concatenate(ts), np.concatenate(ps), math.nan
 
 
 def settled_envelope(model, family, motor_speed, level, constant=0.0) -> np.ndarray:

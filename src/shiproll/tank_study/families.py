@@ -30,7 +30,7 @@ from ..excitation import ConstantMoment, HarmonicMoment
 from ..hull.refine import wavelength
 from . import paper
 
-__all__ = ["FAMILIES", "family_excitation", "second_component", "wave_reading", "breaking_ceiling", "READINGS"]
+__all__ = ["FAMILIES", "SHORT", "family_excitation", "second_component", "wave_reading", "breaking_ceiling", "READINGS"]
 
 #: family key -> description
 FAMILIES = {
@@ -38,6 +38,9 @@ FAMILIES = {
     "sloshing": "principal wave and the tank's 4.4 rad/s mode",
     "calibrated": "principal wave and a reflected component 0.4 rad/s above (the calibrated excitation)",
 }
+#: family key -> short label (figure titles)
+SHORT = {"single": "single frequency", "sloshing": "with the tank's 4.4 rad/s mode",
+         "calibrated": "with the reflected component (calibrated)"}
 #: the two readings of h in the slope formula: key -> words
 READINGS = {"amplitude": "h the wave amplitude (as the paper says): k a = 2 pi h / lambda",
             "slope": "pi h / lambda read as the slope (h the wave height): k a = pi h / lambda"}
