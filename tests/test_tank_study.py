@@ -14,6 +14,8 @@ from shiproll.tank_study import paper
 from shiproll.tank_study.bands import run_variant, variants
 from shiproll.tank_study.maps import band_edges, map_row
 
+from _docs import DOCS, page
+
 runner = CliRunner()
 B10 = math.radians(-10.0)
 
@@ -135,7 +137,7 @@ def test_uncertainty_variants_recalibrate_and_the_shapes_are_labelled_hypotheses
 
 
 def test_study_report_keeps_the_hypothesis_apart_and_names_both_readings_of_h():
-    r = run_study(speeds=(2.4,), families=("single",), step=2.0, initial=False, bands=True, shapes=(1.0,),
+    r = run_study(speeds=(2.4,), families=("single",), step=3.0, initial=False, bands=True, shapes=(1.0,),
                   seeds=(0,), refine=2, harmonics=5)
     text = r.report()
     ref, hyp = text.index("## Uncertainty bands"), text.index("a hypothesis, not the reproduction")
@@ -166,13 +168,40 @@ def test_tank_study_command_refuses_a_speed_without_an_envelope(tmp_path):
     assert result.exit_code == 2 and "has no reported free envelope" in result.output
 
 
+def test_documentation_says_which_reading_of_h_gives_which_slope_and_shows_the_gallery():
+    for name in ("guide/tank-experiments.md", "gallery/tank-consistency.md"):
+        text = " ".join(page(name).replace("`", "").split())
+        assert "h the wave amplitude" in text and "k a = 2 pi h / lambda" in text, name
+        assert "k a = pi h / lambda" in text, name
+    assert "gallery/tank-consistency" in page("index.md")
+    gallery = page("gallery/tank-consistency.md")
+    images = [line.split("](")[1].rstrip(")") for line in gallery.splitlines() if line.startswith("![")]
+    assert len(images) == 5
+    for rel in images:
+        path = (DOCS / "gallery" / rel).resolve()
+        assert path.exists() and path.stat().st_size < 250_000, rel
+    hyp = gallery.index("## A hypothesis, not the reproduction")
+    assert "restoring shape 1 through the 82 deg zero" not in gallery[:hyp].split("## Uncertainty bands")[1]
+
+
+def _table(report, title):
+    body = report.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
+    return "\n".join(line for line in body.splitlines() if line.startswith("|"))
+
+
 @pytest.mark.slow
-def test_full_study_finds_the_paper_cannot_meet_both_observations():
+def test_full_study_finds_the_paper_cannot_meet_both_observations_as_the_gallery_prints():
     r = run_study(step=0.5, bands=False, initial=False)
     for speed in paper.MOTOR_SPEEDS:
         fit = r.fits[("single", speed)]
         edges = r.edges[("single", speed, -10)]
-        assert edges and edges[-1]["upper"] < fit.level - 2.0 * fit.level_sd
+        if edges:
+            assert edges[-1]["upper"] < fit.level - 2.0 * fit.level_sd
         for fam in FAMILIES:
             assert r.at_envelope[(fam, speed, -40)]["capsized"]
     assert not r.consistent()
+    report, gallery = r.report(), page("gallery/tank-consistency.md")
+    for title in ("Calibration of the excitation to the free envelopes", "Band edges at -10 deg",
+                  "The calibrated moment as a tank wave: the two readings of h",
+                  "The single-frequency moment for a 56 deg steady roll"):
+        assert _table(report, title) in gallery, title

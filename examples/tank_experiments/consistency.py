@@ -39,16 +39,16 @@ DPI = 110
 
 def maps_figure(result, speed, path):
     fams = [f for f in result.options["families"] if (f, speed) in result.maps]
-    fig, axes = plt.subplots(3, len(fams), figsize=(3.0 * len(fams), 5.6), sharey="row", squeeze=False,
+    fig, axes = plt.subplots(3, len(fams), figsize=(3.0 * len(fams), 5.6), sharex="col", sharey="row", squeeze=False,
                              constrained_layout=True, gridspec_kw={"height_ratios": [1.0, 1.0, 1.6]})
     for j, fam in enumerate(fams):
-        plots.outcome_map(result.maps[(fam, speed)], axes=axes[:, j], legend=False,
-                          title=f"{SHORT[fam]}, motor speed {speed:g} rad/s")
+        plots.outcome_map(result.maps[(fam, speed)], axes=axes[:, j], legend=False, title=SHORT[fam])
         if j:
             for a in axes[:, j]:
                 a.set_ylabel("")
     handles, labels = axes[2, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=4, frameon=False)
+    fig.suptitle(f"motor speed {speed:g} rad/s", fontsize=8)
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
 

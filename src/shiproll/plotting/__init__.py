@@ -10,9 +10,10 @@ Every function takes ``ax=`` (a new figure is made when None) and returns the fi
 * :mod:`.basins` — global dynamics: ``basin_map``, ``erosion_curve``, ``bifurcation_diagram``;
 * :mod:`.parametric` — parametric roll: ``mathieu_chart`` with the ship's operating points.
 * :mod:`.seaway` — seaway statistics: ``exceedance_curve``.
+* :mod:`.tank_study` — the tank consistency study: ``outcome_map``, ``band_chart``, ``restoring_shapes``.
 """
 
-from . import basins, parametric, records, resonance, seaway, simulation
+from . import basins, parametric, records, resonance, seaway, simulation, tank_study
 from .simulation import phase_portrait, time_history
 
-__all__ = ["basins", "parametric", "records", "resonance", "seaway", "simulation", "time_history", "phase_portrait"]
+__all__ = ["basins", "parametric", "records", "resonance", "seaway", "simulation", "tank_study", "time_history", "phase_portrait"]
