@@ -75,11 +75,13 @@ def built_up_record(model, family, motor_speed, level, constant=0.0, barrier=Non
 
     Examples
     --------
+    >>> import math
     >>> from shiproll.tank_study import paper_model
     >>> from shiproll.tank_study.envelope import built_up_record
-    >>> t, phi, tc = built_up_record(paper_model(), "single", 2.4, 20.0)
-    >>> bool(tc < t[-1] + 1e-9)
-    True
+    >>> from shiproll.tank_study.paper import barrier
+    >>> t, phi, tc = built_up_record(paper_model(), "single", 2.4, 20.0, barrier=barrier(math.radians(-10)))
+    >>> math.isfinite(tc), bool(tc <= t[-1] + 1e-9)
+    (True, True)
     """
     unit = build_up_unit(family, motor_speed)
     t, y, ts, ps = 0.0, (0.0, 0.0), [], []
