@@ -45,6 +45,7 @@ def __getattr__(name):
     import importlib
 
     if name in ("io", "analysis", "identify", "resonance", "verification", "basins", "tank", "plotting",
-                "scenario", "ensemble", "status", "hull", "cli", "parametric", "seaway", "sgisc", "waves", "constants"):
+                "scenario", "ensemble", "status", "hull", "cli", "parametric", "seaway", "sgisc", "waves", "constants",
+                "tank_study"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'shiproll' has no attribute {name!r}")

@@ -11,10 +11,9 @@ assumption (:mod:`.bands`) and a qualitative comparison with what the paper repo
 from .paper import paper_model, restoring_shape
 from .families import FAMILIES, breaking_ceiling, family_excitation, wave_reading
 from .envelope import EnvelopeFit, calibrate, settled_envelope, single_frequency_check
-
-__all__ = ["paper_model", "restoring_shape", "FAMILIES", "family_excitation", "wave_reading", "breaking_ceiling",
-           "EnvelopeFit", "calibrate", "settled_envelope", "single_frequency_check"]
 from .maps import outcome_maps, simulated_point
 from .study import StudyResult, run_study
 
-__all__ += ["outcome_maps", "simulated_point", "StudyResult", "run_study"]
+__all__ = ["paper_model", "restoring_shape", "FAMILIES", "family_excitation", "wave_reading", "breaking_ceiling",
+           "EnvelopeFit", "calibrate", "settled_envelope", "single_frequency_check", "outcome_maps",
+           "simulated_point", "StudyResult", "run_study"]

@@ -69,9 +69,6 @@ def variants(shapes=SHAPES, seeds=(0, 1, 2, 3, 4)) -> list[Variant]:
     return out
 
 
-
-
-
 def run_variant(v: Variant, motor_speed=2.4, *, step=0.5, refine=16, top=1.6) -> dict:
     """Calibrate the variant to the free envelope and map its barrier cases up to ``top`` times that level.
 
