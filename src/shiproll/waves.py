@@ -439,3 +439,22 @@ class ModelWithWaveMoment:
     def hull_moment(self, heading=math.pi / 2) -> HullMoment:
         """The :class:`HullMoment` at ``heading`` [rad]."""
         return self.wave_moment.at(heading)
+
+
+# ------------------------------------------------------------------ the dispersion relation
+def wavelength(omega, g=G, water_depth=math.inf) -> float:
+    """Length [m] of a linear gravity wave of frequency ``omega`` [rad/s] (finite depth where given).
+
+    Examples
+    --------
+    >>> round(wavelength(1.0), 3)   # deep water: 2 pi g / omega^2
+    61.638
+    """
+    omega = float(omega)
+    k = omega**2 / g
+    if math.isfinite(water_depth):
+        from scipy.optimize import brentq
+
+        h = float(water_depth)
+        k = brentq(lambda kk: kk * math.tanh(kk * h) - omega**2 / g, 1e-12, k / math.tanh(min(k * h, 50.0)) + 10 / h)
+    return 2 * math.pi / k

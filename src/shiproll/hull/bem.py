@@ -330,7 +330,7 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
 
 def wavenumber(omega, g=G, water_depth=math.inf):
     """Wavenumber ``k`` [1/m] and group velocity ``c_g`` [m/s] of linear waves (finite depth where given)."""
-    from .refine import wavelength
+    from ..waves import wavelength
 
     w = np.atleast_1d(np.asarray(omega, float))
     k = np.array([2 * math.pi / wavelength(wi, g, water_depth) for wi in w])

@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from ..constants import G
+from ..waves import wavelength  # noqa: F401  (the dispersion relation the size rule uses)
 
 #: panels per shortest wavelength (Capytaine's ``minimal_computable_wavelength`` is 8 face radii)
 PANELS_PER_WAVELENGTH = 8.0
@@ -44,24 +45,6 @@ def resolve(hull, refine) -> bool:
     if not isinstance(refine, (bool, np.bool_)):
         raise TypeError(f"refine must be True, False or None (refine a mesh file's panels), got {refine!r}")
     return bool(refine)
-
-
-def wavelength(omega, g=G, water_depth=math.inf) -> float:
-    """Length [m] of a linear gravity wave of frequency ``omega`` [rad/s] (finite depth where given).
-
-    Examples
-    --------
-    >>> round(wavelength(1.0), 3)   # deep water: 2 pi g / omega^2
-    61.638
-    """
-    omega = float(omega)
-    k = omega**2 / g
-    if math.isfinite(water_depth):
-        from scipy.optimize import brentq
-
-        h = float(water_depth)
-        k = brentq(lambda kk: kk * math.tanh(kk * h) - omega**2 / g, 1e-12, k / math.tanh(min(k * h, 50.0)) + 10 / h)
-    return 2 * math.pi / k
 
 
 def face_radii(vertices, faces) -> np.ndarray:

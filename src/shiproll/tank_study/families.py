@@ -27,7 +27,7 @@ import math
 from .._validation import finite_float, positive_float
 from ..constants import G
 from ..excitation import ConstantMoment, HarmonicMoment
-from ..hull.refine import wavelength
+from ..waves import wavelength
 from . import paper
 
 __all__ = ["FAMILIES", "SHORT", "family_excitation", "second_component", "wave_reading", "breaking_ceiling", "READINGS"]
