@@ -28,7 +28,20 @@ def _unit_interval(name, e):
 
 
 class RestitutionLaw:
-    """Base class of coefficient-of-restitution laws ``e(|v|)``."""
+    """Base class of coefficient-of-restitution laws ``e(|v|)``.
+
+    Calling a law gives its mean ``e`` [1] at impact speeds [rad/s]; a new law derives from it and provides
+    ``packed()`` (see the module's notes).
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> law = sr.ExponentialRestitution(-0.209)
+    >>> isinstance(law, sr.RestitutionLaw)
+    True
+    >>> round(float(law(1.0)), 4)   # exp(-0.209 * 1.0)
+    0.8114
+    """
 
     velocity_dependent = True
     scatter = 0.0
@@ -46,7 +59,22 @@ class RestitutionLaw:
 
 @dataclass(frozen=True)
 class ConstantRestitution(RestitutionLaw):
-    """Constant coefficient of restitution ``e`` in [0, 1] (0.73 is the average measured in the reference tank experiments)."""
+    """Constant coefficient of restitution ``e`` in [0, 1] (0.73 is the average measured in the reference tank experiments).
+
+    Parameters
+    ----------
+    e : float
+        Coefficient of restitution [1]: 0 a plastic impact, 1 an elastic one.
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> law = sr.ConstantRestitution(0.73)
+    >>> law([0.1, 1.0])   # the same at every impact speed [rad/s]
+    array([0.73, 0.73])
+    >>> sr.Barrier(-0.35, 0.73).restitution == law   # a float given to a barrier becomes this law
+    True
+    """
 
     e: float
     velocity_dependent = False
@@ -101,6 +129,13 @@ class TabulatedRestitution(RestitutionLaw):
         Increasing impact speeds ``|v-|`` [rad/s].
     restitution : array_like
         ``e`` at those speeds, in [0, 1].
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> law = sr.TabulatedRestitution([0.0, 0.5, 1.0], [0.9, 0.8, 0.6])
+    >>> law([0.25, 2.0])   # interpolated, the last value held beyond the table
+    array([0.85, 0.6 ])
     """
 
     speed: np.ndarray
@@ -136,6 +171,18 @@ class RandomRestitution(RestitutionLaw):
     scatter : float
         Standard deviation of ``e`` [1].
     seed : int
+        Seed of the draws, in [0, 2**53).
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> law = sr.RandomRestitution(0.73, scatter=0.05, seed=3)
+    >>> np.round(law.sample([0.5, 0.5, 0.5]), 4)   # impacts 0, 1, 2
+    array([0.7237, 0.6164, 0.7388])
+    >>> np.array_equal(law.sample([0.5], start=1), law.sample([0.5, 0.5])[1:])   # impact 1 draws the same e
+    True
+    >>> law([0.5])   # the mean law
+    array([0.73])
     """
 
     law: object

@@ -29,7 +29,23 @@ _EMPTY = np.zeros((0, 3))
 
 
 class Excitation:
-    """Base class: ``xi(t) = sum of harmonics + sum of tables``."""
+    """Base class: ``xi(t) = sum of harmonics + sum of tables``.
+
+    A new excitation derives from it and provides ``harmonics``, ``tables`` and/or ``modulation`` (see the
+    module's notes); evaluation with ``xi(t)`` [1/s^2] and sums with ``+`` then work unchanged.
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> class TwoTones(sr.Excitation):
+    ...     def harmonics(self, model=None):   # rows (amplitude [1/s^2], omega [rad/s], phase [rad])
+    ...         return np.array([[0.1, 1.0, 0.0], [0.05, 3.0, 0.0]])
+    >>> xi = TwoTones()
+    >>> np.round(xi([0.0, 1.0]), 6)   # 0.1 sin(1) + 0.05 sin(3) at t = 1 s
+    array([0.      , 0.091203])
+    >>> isinstance(xi + sr.ConstantMoment(0.02), sr.SumExcitation)
+    True
+    """
 
     def harmonics(self, model=None) -> np.ndarray:
         return _EMPTY
@@ -55,7 +71,21 @@ class Excitation:
 
 @dataclass(frozen=True)
 class SumExcitation(Excitation):
-    """The sum of several excitations."""
+    """The sum of several excitations (what ``a + b`` of two excitations makes); nested sums are flattened.
+
+    Parameters
+    ----------
+    terms : tuple of Excitation
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> xi = sr.HarmonicMoment(0.1, 1.0) + sr.ConstantMoment(0.02)
+    >>> type(xi).__name__, len(xi.terms)
+    ('SumExcitation', 2)
+    >>> round(float(xi(0.0)), 6)   # the harmonic is zero at t = 0, the constant 0.02 1/s^2
+    0.02
+    """
 
     terms: tuple
 
@@ -123,7 +153,23 @@ class HarmonicMoment(Excitation):
 
 @dataclass(frozen=True)
 class ConstantMoment(Excitation):
-    """A constant moment per unit inertia [1/s^2] (a steady heeling moment, e.g. wind)."""
+    """A constant moment per unit inertia [1/s^2] (a steady heeling moment, e.g. wind).
+
+    Parameters
+    ----------
+    value : float
+        ``M / I_total`` [1/s^2]; positive heels towards positive roll angles.
+
+    Examples
+    --------
+    A linear model settles at the static heel ``value / omega_n^2`` [rad]:
+
+    >>> import shiproll as sr
+    >>> model = sr.RollModel(omega_n=1.0, zeta=0.05)
+    >>> res = sr.simulate(model, sr.ConstantMoment(0.05), y0=(0.0, 0.0), t_span=(0.0, 200.0))
+    >>> round(float(res.phi[-1]), 4)
+    0.05
+    """
 
     value: float
 
@@ -136,7 +182,26 @@ class ConstantMoment(Excitation):
 
 @dataclass(frozen=True)
 class WaveComponent:
-    """One regular wave component: amplitude ``h`` [m], frequency ``omega`` [rad/s], phase [rad]."""
+    """One regular wave component: amplitude ``h`` [m], frequency ``omega`` [rad/s], phase [rad].
+
+    Parameters
+    ----------
+    amplitude : float
+        Wave amplitude ``h`` [m], >= 0.
+    omega : float
+        Wave frequency [rad/s], > 0.
+    phase : float
+        Phase ``eps`` [rad].
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> wave = sr.WaveComponent(0.01, 5.0)
+    >>> round(wave.wavelength, 4)   # deep water, m
+    2.4655
+    >>> sr.WaveComponent.from_motor_speed(2.5, 0.01).omega   # a flap at 2.5 rad/s makes 5 rad/s waves
+    5.0
+    """
 
     amplitude: float
     omega: float
@@ -245,6 +310,13 @@ class TabulatedExcitation(Excitation):
         Strictly increasing times [s].
     values : array_like
         ``xi`` at those times [1/s^2].
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> xi = sr.TabulatedExcitation([0.0, 1.0, 2.0], [0.0, 0.1, 0.0])
+    >>> np.round(xi([0.5, 1.5, 5.0]), 6)   # interpolated, the last value held after the record
+    array([0.05, 0.05, 0.  ])
     """
 
     t: np.ndarray

@@ -32,6 +32,19 @@ class SimulationResult:
         (``"friction"``: held by dry friction; ``"barrier"``: resting on the barrier after chattering).
     status : int
         0 end of t_span reached, 1 capsized; negative: failure (see ``message``).
+
+    Examples
+    --------
+    >>> import math, shiproll as sr
+    >>> model = sr.RollModel(omega_n=1.0, zeta=0.05)
+    >>> res = sr.simulate(model, sr.HarmonicMoment(0.3, 1.0), y0=(0.0, 0.0), t_span=(0.0, 30.0),
+    ...                   barrier=sr.Barrier(math.radians(-5), 0.73))
+    >>> res
+    SimulationResult(status=0, message='reached the end of t_span at t=30 s', points=402, impacts=5, sticks=0)
+    >>> res.y.shape, round(float(res.impacts["time"][0]), 3), round(math.degrees(res.impacts["angle"][0]), 3)
+    ((2, 402), 4.64, -5.0)
+    >>> res.to_xarray().impact_time.attrs["units"]
+    's'
     """
 
     t: np.ndarray
