@@ -50,12 +50,54 @@ def linear_response(case: DeadShip) -> dict:
 
 
 def rice_rate(a, m0, m2):
-    """Rice's rate of up-crossings of level ``a`` [rad] by a zero-mean Gaussian process [1/s]."""
+    """Rice's rate of up-crossings of level ``a`` [rad] by a zero-mean Gaussian process [1/s].
+
+    ``nu(a) = sqrt(m2 / m0) / (2 pi) exp(-a^2 / (2 m0))`` (Rice 1945).
+
+    Parameters
+    ----------
+    a : float or array_like
+        Level [rad].
+    m0, m2 : float
+        Variances of the roll angle [rad^2] and of the roll velocity [rad^2/s^2]
+        (:func:`linear_response`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.seaway import rice_rate
+    >>> m0, m2 = 0.01, 0.0036   # roll std 0.1 rad, mean zero-crossing frequency 0.6 rad/s
+    >>> round(float(rice_rate(0.0, m0, m2)), 5)   # 0.6 / (2 pi) zero up-crossings per second
+    0.09549
+    >>> np.round(rice_rate([0.1, 0.2], m0, m2), 5)   # one and two standard deviations
+    array([0.05792, 0.01292])
+    """
     return math.sqrt(m2 / m0) / (2.0 * math.pi) * np.exp(-np.asarray(a, dtype=float) ** 2 / (2.0 * m0))
 
 
 def peaks(x) -> np.ndarray:
-    """The largest value between each pair of successive zero up-crossings of a (zero-mean) record."""
+    """The largest value between each pair of successive zero up-crossings of a (zero-mean) record.
+
+    Parameters
+    ----------
+    x : array_like
+        Samples of the record (NaNs are dropped), e.g. roll angle [rad].
+
+    Returns
+    -------
+    ndarray
+        One peak per complete cycle, in the record's units; the part before the first and after the last
+        up-crossing is left out.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.seaway import peaks
+    >>> t = np.linspace(0.0, 2 * np.pi, 100, endpoint=False)
+    >>> x = np.concatenate([a * np.sin(t - 0.1) for a in (1.0, 2.0, 3.0)])   # three cycles, the last open
+    >>> np.round(peaks(x), 3)
+    array([1.   , 1.999])
+    """
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     up = np.flatnonzero((x[:-1] < 0.0) & (x[1:] >= 0.0)) + 1

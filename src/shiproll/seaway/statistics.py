@@ -77,6 +77,30 @@ def rate_constancy(times, exposure) -> float:
 
     Events in the first half against ``Binomial(k, R1 / (R1 + R2))`` with ``R1, R2`` the times at risk in
     the halves (exact two-sided test); NaN when there is no event.
+
+    Parameters
+    ----------
+    times : array_like
+        First-passage time of each realisation [s]; NaN (or a time past ``exposure``) where the event did
+        not happen.
+    exposure : float
+        Exposure of each realisation [s].
+
+    Returns
+    -------
+    float
+        The p-value [1]; small values say the hazard changes with time.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.seaway import rate_constancy
+    >>> rng = np.random.default_rng(2)
+    >>> round(rate_constancy(rng.exponential(500.0, 200), 300.0), 3)   # a constant hazard
+    0.522
+    >>> early = np.r_[np.linspace(5.0, 60.0, 20), np.full(20, np.nan)]   # every event in the first minute
+    >>> rate_constancy(early, 300.0) < 1e-4
+    True
     """
     T = check_exposure(exposure)
     t = np.asarray(times, dtype=float)
@@ -92,7 +116,37 @@ def rate_constancy(times, exposure) -> float:
 
 
 def event_statistics(times, exposure, level=0.95) -> dict:
-    """All statistics of one event from first-passage ``times`` [s] (NaN: no event), as a dict of floats."""
+    """All statistics of one event from first-passage ``times`` [s] (NaN: no event), as a dict of floats.
+
+    Parameters
+    ----------
+    times : array_like
+        First-passage time of each realisation [s]; NaN (or a time past ``exposure``) where the event did
+        not happen.
+    exposure : float
+        Exposure of each realisation [s].
+    level : float
+        Confidence level of the intervals.
+
+    Returns
+    -------
+    dict
+        ``event_count``, ``realisations_used``; the counted ``event_probability`` [1] with its
+        Clopper-Pearson ``_lower`` and ``_upper``; ``time_at_risk`` [s]; the Poisson ``event_rate`` [1/s]
+        with its interval; the ``rate_probability`` ``1 - exp(-rate exposure)`` [1] with its interval;
+        ``rate_constancy_p_value`` (:func:`rate_constancy`); ``mean_first_passage_time`` [s].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.seaway import event_statistics
+    >>> times = [12.0, 250.0, np.nan, 40.0, np.nan, np.nan, np.nan, np.nan]   # 3 events in 8 runs of 300 s
+    >>> st = event_statistics(times, exposure=300.0)
+    >>> st["event_probability"], round(st["event_probability_lower"], 4), round(st["event_probability_upper"], 4)
+    (0.375, 0.0852, 0.7551)
+    >>> st["time_at_risk"], round(st["mean_first_passage_time"], 1)   # 302 s + 5 x 300 s at risk, / 3 events
+    (1802.0, 600.7)
+    """
     T = check_exposure(exposure)
     t = np.asarray(times, dtype=float).ravel()
     n = t.size
