@@ -51,6 +51,23 @@ class CriterionResult:
         Where they were searched for (printed under them).
     missing : list of str
         The fields of the standard (:data:`shiproll.sgisc.standard.FIELDS`) the verdict lacked, said in one line.
+
+    Examples
+    --------
+    >>> import math
+    >>> from shiproll.hull import Hull
+    >>> from shiproll.sgisc import weather_criterion
+    >>> box = Hull.box(length=100.0, beam=20.0, depth=12.0, n=(2, 1, 1))
+    >>> res = weather_criterion(box, kg=6.0, draught=5.0, lateral_area=700.0, wind_lever=9.5,
+    ...                         theta1=math.radians(20.0))
+    >>> res.criterion, res.outcome, res.passed
+    ('IS Code weather criterion', 'not vulnerable', True)
+    >>> res.steps[6]
+    ('GM', '3.1667 m')
+    >>> res.dataset.steady_wind_heeling_lever.attrs["units"]
+    'm'
+    >>> print(res.report().splitlines()[-1])
+      verdict: not vulnerable - area b = 1.31370 >= area a = 0.20845 m rad (b / a = 6.302)
     """
 
     criterion: str
@@ -98,7 +115,30 @@ class CriterionResult:
 
 @dataclass
 class Assessment:
-    """Several criteria in order (level 1, then level 2 where level 1 does not clear the ship)."""
+    """Several criteria in order (level 1, then level 2 where level 1 does not clear the ship).
+
+    Attributes
+    ----------
+    results : list of CriterionResult
+        The criteria computed, in order.
+    not_built : list of str
+        The levels left out, one line each with the reason.
+    standard : shiproll.sgisc.Standard or None
+        The standard file the values came from.
+    lacking : list of str
+        Fields of the standard a level was left out for.
+
+    Examples
+    --------
+    >>> from shiproll.hull import Hull
+    >>> from shiproll.sgisc import assess_parametric_roll
+    >>> box = Hull.box(length=40.0, beam=4.0, depth=4.0, n=(4, 2, 2))
+    >>> a = assess_parametric_roll(box, kg=1.0, wave_height=0.4, service_speed=5.0, draught=2.0, n_crests=4)
+    >>> list(a.to_datasets()), a.not_built
+    (['parametric roll, level 1'], ['level 2 check 1 left out: no wave cases'])
+    >>> print(a.report().splitlines()[-1])
+    missing (no standard file given): R_PR, the level 2 wave cases and weights; supply them once in a standard file (shiproll sgisc --standard-template)
+    """
 
     results: list = field(default_factory=list)
     not_built: list = field(default_factory=list)
