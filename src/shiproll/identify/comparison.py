@@ -39,6 +39,18 @@ class Comparison:
         ``peak_amplitude_error`` the difference of the peak amplitudes [units of the signal].
     info : dict
         Extra context set by the caller (e.g. the release of a predicted decay).
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> t = np.arange(0.0, 60.0, 0.01)
+    >>> measured = 0.1 * np.exp(-0.02 * t) * np.cos(2.5 * t)
+    >>> predicted = 0.1 * np.exp(-0.021 * t) * np.cos(2.5 * t)   # a little too much damping
+    >>> c = sr.identify.compare(t, measured, predicted, cycles=20)
+    >>> c.n_cycles, round(c.measured_period, 4), round(c.nrms_error, 4)   # 20 cycles of 2 pi / 2.5 s
+    (20.0, 2.5133, 0.0238)
+    >>> round(c.envelope_max_relative, 3), round(c.measured_peak_omega, 2)
+    (0.049, 2.5)
     """
 
     t: np.ndarray = field(repr=False)

@@ -57,6 +57,19 @@ class DecayFit(FitResult):
     residual_check : ResidualCheck or None
         Runs test and lag-one autocorrelation of the residual; ``structured`` is True when the residual is
         not noise (a warning is issued then).
+
+    Examples
+    --------
+    >>> import math, numpy as np, shiproll as sr
+    >>> truth = sr.RollModel(2.5, zeta=0.01, quadratic_damping=0.1)
+    >>> t = np.arange(0.0, 40.0, 0.01)
+    >>> phi = sr.simulate(truth, y0=(0.17, 0.0), t_span=(0.0, 40.0), t_eval=t).phi
+    >>> fit = sr.identify.roll_decay(t, phi, fit_offset=False)
+    >>> fit.release_kind, round(fit.release_angle, 4), fit.peaks.sizes["half_cycle"]
+    ('peak', 0.17, 31)
+    >>> round(float(fit.equivalent_damping_ratio(math.radians(5))), 5)   # zeta + (4 / 3 pi) 0.1 (5 deg in rad)
+    0.0137
+    >>> res = sr.simulate(fit.model, y0=(0.17, 0.0), t_span=(0.0, 10.0))   # the model is ready to simulate
     """
 
     model: RollModel

@@ -52,6 +52,18 @@ class LocalDamping:
         The simulation fit over the band (its model, report and plot).
     notes : list of str
         What the band covers where the record does not reach it.
+
+    Examples
+    --------
+    >>> import math, numpy as np, shiproll as sr
+    >>> truth = sr.RollModel(2.5, zeta=0.01, quadratic_damping=0.1)
+    >>> t = np.arange(0.0, 80.0, 0.01)
+    >>> phi = sr.simulate(truth, y0=(0.2, 0.0), t_span=(0.0, 80.0), t_eval=t).phi
+    >>> local = sr.identify.damping_at(t, phi, math.radians(5))
+    >>> local.half_cycles, [round(math.degrees(a), 2) for a in local.amplitude_range]
+    (16, [3.65, 6.98])
+    >>> print(local.sentence())
+    equivalent damping ratio at 5 deg: 0.013704 +/- 2.1e-07 from 16 half cycles of 3.65-6.98 deg (11.31-31.42 s, band x1.41)
     """
 
     amplitude: float

@@ -16,7 +16,17 @@ __all__ = ["find_release", "DecayStart"]
 class DecayStart:
     """Where a free decay starts: release ``time`` [s], ``angle`` [rad, from the offset], the ``offset``
     (equilibrium angle) [rad] and ``kind`` ("held": a plateau ends; "peak": pushed and let go at a first
-    extremum; "given")."""
+    extremum; "given").
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> t = np.arange(0.0, 30.0, 0.01)
+    >>> phi = 0.01 + np.where(t < 5, 0.15, 0.15 * np.exp(-0.03 * (t - 5)) * np.cos(2.5 * (t - 5)))
+    >>> start = sr.identify.find_release(t, phi)   # held at 0.16 rad until 5 s, about an offset of 0.01 rad
+    >>> type(start).__name__, start.kind, round(start.time, 2), round(start.angle, 3), round(start.offset, 3)
+    ('DecayStart', 'held', 5.0, 0.15, 0.01)
+    """
 
     time: float
     angle: float

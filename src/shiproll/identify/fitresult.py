@@ -86,6 +86,23 @@ class FitResult:
     notes : list of str
         What the fit left out of the record and why, and warnings on the result (a structured residual);
         printed by :meth:`report` under ``[[Notes]]``.
+
+    Examples
+    --------
+    Every identification returns one (here a restitution law fitted to noisy impacts):
+
+    >>> import numpy as np, shiproll as sr
+    >>> v = np.linspace(0.2, 2.0, 30)
+    >>> e = np.exp(-0.209 * v - 0.0296 * v**2) + np.random.default_rng(0).normal(0.0, 0.01, v.size)
+    >>> fit = sr.identify.restitution(v, e)
+    >>> fit.var_names, fit.ndata, fit.nvarys
+    (['z1', 'z2'], 30, 2)
+    >>> round(fit["z1"], 4), round(fit.stderr["z1"], 4), fit.units["z1"]
+    (-0.2141, 0.0064, 's/rad')
+    >>> round(fit.correl[("z1", "z2")], 3)
+    -0.959
+    >>> print(fit.report().splitlines()[-4])
+        z1   = -0.21410424 +/- 0.006364 (2.97%) [s/rad] (init = -0.213988)
     """
 
     method: str

@@ -43,6 +43,20 @@ class ForcedFit(FitResult):
     stderr_roll, stderr_waves : dict
         The parts of ``stderr`` due to the noise of the roll record and, when the excitation came as a
         :class:`WaveFit`, to the uncertainty of the wave components (``stderr`` combines both).
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> truth = sr.RollModel(4.2, zeta=0.05, quadratic_damping=0.3)
+    >>> waves = sr.WaveExcitation([sr.WaveComponent(0.05, 4.0)])
+    >>> t = np.arange(0.0, 10.0, 0.01)
+    >>> phi = sr.simulate(truth, waves, y0=(0.0, 0.0), t_span=(0.0, 10.0), t_eval=t).phi
+    >>> fit = sr.identify.forced(t, phi, waves, truth.with_params(quadratic_damping=0.1),
+    ...                          params=("quadratic_damping",), y0=(0.0, 0.0))
+    >>> fit.var_names, round(fit.model.quadratic_damping, 4), fit.y0, fit.barrier
+    (['quadratic_damping'], 0.3, (0.0, 0.0), None)
+    >>> bool(np.max(np.abs(fit.best_fit - fit.data)) < 1e-8)   # rad
+    True
     """
 
     model: RollModel

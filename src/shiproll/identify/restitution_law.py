@@ -29,6 +29,18 @@ class RestitutionFit(FitResult):
         Mean and sample standard deviation of the measured ``e`` [1].
     scatter : float
         Standard deviation of the measured ``e`` about the fitted law, ``sqrt(redchi)`` [1].
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> v = np.linspace(0.2, 2.0, 30)
+    >>> e = np.exp(-0.209 * v - 0.0296 * v**2) + np.random.default_rng(0).normal(0.0, 0.01, v.size)
+    >>> fit = sr.identify.restitution(v, e)
+    >>> round(fit.mean, 4), round(fit.scatter, 4)   # mean measured e, scatter about the law
+    (0.7672, 0.0083)
+    >>> barrier = sr.Barrier(-0.35, fit.random_law(seed=1))   # the law with its scatter, for a simulation
+    >>> round(barrier.restitution.scatter, 4), round(barrier.restitution.law.z1, 4)
+    (0.0083, -0.2141)
     """
 
     speed: np.ndarray = field(repr=False)

@@ -17,7 +17,21 @@ __all__ = ["restoring_from_capsize", "restoring_from_gz", "RestoringFit"]
 @dataclass(kw_only=True)
 class RestoringFit(FitResult):
     """A :class:`FitResult` with the restoring as a ready ``model`` (:class:`~shiproll.RollModel`, or None when
-    a GZ fit was given no ``scale``)."""
+    a GZ fit was given no ``scale``).
+
+    Examples
+    --------
+    >>> import math, numpy as np, shiproll as sr
+    >>> fit = sr.identify.restoring_from_capsize(4.2, math.radians(82), capsize_angle_stderr=math.radians(1))
+    >>> fit.derived, round(fit.params["restoring_3"], 4), round(fit.stderr["restoring_3"], 4)
+    (('restoring_3', 'restoring_5'), -10.3995, 0.2101)
+    >>> fit.model.restoring == {3: fit.params["restoring_3"], 5: fit.params["restoring_5"]}
+    True
+    >>> ang = np.radians(np.arange(0, 61, 5))
+    >>> gz_only = sr.identify.restoring_from_gz(ang, 2.0 * ang - 1.5 * ang**3, powers=(1, 3))
+    >>> gz_only.model is None, round(gz_only.params["gz_3"], 6)   # no scale: the GZ fit alone, in m
+    (True, -1.5)
+    """
 
     model: RollModel | None
 

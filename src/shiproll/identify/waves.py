@@ -31,6 +31,20 @@ class WaveFit(FitResult):
         The fitted components, largest first.
     t, data, best_fit : ndarray
         Record times [s], measured and fitted elevation [m].
+
+    Examples
+    --------
+    >>> import numpy as np, shiproll as sr
+    >>> t = np.arange(0.0, 20.0, 0.02)
+    >>> eta = 0.02 + 0.16 * np.cos(4.8 * t) + 0.05 * np.cos(5.2 * t + 1.0)
+    >>> fit = sr.identify.wave_components(t, eta, n=2)
+    >>> fit.var_names
+    ['mean', 'amplitude_1', 'omega_1', 'phase_1', 'amplitude_2', 'omega_2', 'phase_2']
+    >>> round(fit.params["mean"], 6), round(fit.components[1].omega, 6)
+    (0.02, 5.2)
+    >>> xi = fit.excitation(alpha0=0.8, omega_n=4.2)   # the roll moment of these waves in the tank
+    >>> len(xi.components), xi.alpha0
+    (2, 0.8)
     """
 
     components: list
