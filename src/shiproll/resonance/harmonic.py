@@ -31,7 +31,22 @@ __all__ = [
 
 
 class Fundamental(NamedTuple):
-    """Least-squares fit ``x ~ mean + amplitude * sin(omega t + phase)``; ``rms`` is the residual rms."""
+    """Least-squares fit ``x ~ mean + amplitude * sin(omega t + phase)``; ``rms`` is the residual rms.
+
+    ``amplitude``, ``mean`` and ``rms`` are in the units of the signal, ``phase`` in rad (:func:`fundamental`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.resonance import fundamental
+    >>> t = np.linspace(0.0, 10.0, 501)
+    >>> fit = fundamental(t, 0.1 + 2.0 * np.sin(1.5 * t + 0.3), 1.5)
+    >>> type(fit).__name__, fit._fields
+    ('Fundamental', ('amplitude', 'phase', 'mean', 'rms'))
+    >>> amplitude, phase, mean, rms = fit
+    >>> round(amplitude, 9), round(phase, 9), round(mean, 9), rms < 1e-12
+    (2.0, 0.3, 0.1, True)
+    """
 
     amplitude: float
     phase: float
@@ -40,7 +55,18 @@ class Fundamental(NamedTuple):
 
 
 class PeakInertia(NamedTuple):
-    """Total inertia estimated at roll extremes: ``mean`` and per-extreme ``values`` at ``times`` [s]."""
+    """Total inertia estimated at roll extremes: ``mean`` and per-extreme ``values`` [kg m^2] at ``times`` [s].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.resonance import inertia_at_peaks
+    >>> t = np.linspace(0.0, 30.0, 3001)
+    >>> phi = 0.2 * np.sin(1.2 * t)                      # undamped: M = (C - I w^2) phi, I = 2 kg m^2
+    >>> est = inertia_at_peaks(t, (5.0 - 2.0 * 1.44) * phi, lambda p: 5.0 * p, -1.44 * phi, phi, omega=1.2)
+    >>> round(est.mean, 6), len(est.values), round(float(est.times[0]), 4)   # first extreme at pi / (2 * 1.2) s
+    (2.0, 11, 1.309)
+    """
 
     mean: float
     values: np.ndarray

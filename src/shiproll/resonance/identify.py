@@ -80,6 +80,19 @@ class ResponseCurveFit(FitResult):
 
     Parameters ``omega_n`` [rad/s], ``zeta`` [1], ``quadratic_damping`` [1/rad] and ``moment`` [1/s^2] (fixed
     when it was given); ``.model`` is the fitted :class:`~shiproll.RollModel`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.resonance import fit_response_curve, response_amplitude
+    >>> w = np.linspace(0.8, 1.2, 9)
+    >>> fit = fit_response_curve(w, response_amplitude(w, 0.01, 1.0, 0.03, 0.2))   # the moment fitted too
+    >>> fit.var_names
+    ['omega_n', 'zeta', 'quadratic_damping', 'moment']
+    >>> round(fit.model.zeta, 6), round(fit.model.quadratic_damping, 6), round(fit.moment, 6)
+    (0.03, 0.2, 0.01)
+    >>> round(float(fit.amplitude([1.0])[0]), 5)   # the fitted curve at resonance, rad
+    0.12351
     """
 
     @property
@@ -103,6 +116,18 @@ class DampingFit(FitResult):
 
     Parameters ``linear_damping`` ``2 zeta omega_n`` [1/s], ``quadratic_damping`` [1/rad], optionally
     ``coulomb`` [1/s^2]; ``zeta`` [1] is added when ``omega_n`` was given.
+
+    Examples
+    --------
+    >>> import math, numpy as np
+    >>> from shiproll.resonance import fit_damping
+    >>> A = np.array([0.05, 0.1, 0.2, 0.3])                      # roll amplitudes, rad
+    >>> b_eq = 0.1 + 8 / (3 * math.pi) * 1.0 * A * 0.4          # B1 = 0.1 1/s, a = 0.4 1/rad at 1 rad/s
+    >>> fit = fit_damping(A, b_eq, omega=1.0, omega_n=1.0)
+    >>> fit.var_names, fit.derived, round(fit.params["zeta"], 9)
+    (['linear_damping', 'quadratic_damping'], ('zeta',), 0.05)
+    >>> np.round(fit.equivalent_damping([0.15, 0.25], 1.0), 6)   # B_eq at 0.15 and 0.25 rad, 1/s
+    array([0.15093 , 0.184883])
     """
 
     def equivalent_damping(self, amplitude, omega) -> np.ndarray:
