@@ -51,6 +51,26 @@ def noise_floor(amplitude) -> float:
 
     A record holds a few components and many bins of noise, so the median is set by the noise; for white
     noise of standard deviation ``s`` over ``N`` samples it is ``1.18 * 2 s / sqrt(2 N)`` (Rayleigh median).
+
+    Parameters
+    ----------
+    amplitude : array_like
+        One-sided amplitude spectrum, zero frequency first (``spectrum(...).amplitude``), in the signal's units.
+
+    Returns
+    -------
+    float
+        The noise floor, in the signal's units.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.analysis import noise_floor, spectrum
+    >>> t = np.arange(0.0, 100.0, 0.01)
+    >>> x = 0.1 * np.sin(2 * np.pi * 0.43 * t) + np.random.default_rng(0).normal(0.0, 0.001, t.size)
+    >>> floor = noise_floor(spectrum(t, x).amplitude.values)
+    >>> round(floor / (1.18 * 2 * 0.001 / (2 * t.size) ** 0.5), 2)   # against the white-noise median
+    1.0
     """
     a = np.asarray(amplitude, dtype=float)[1:]
     return float(np.median(a)) if a.size else 0.0

@@ -35,6 +35,17 @@ class SteadyState:
         One sentence on the outcome.
     cycles : xarray.Dataset
         Per cycle: ``cycle_start`` [s], ``cycle_amplitude`` and ``cycle_mean`` along ``cycle``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from shiproll.analysis import steady_state
+    >>> t = np.arange(0.0, 100.0, 0.01)
+    >>> res = steady_state(t, 0.1 + (1 - np.exp(-t / 5.0)) * np.sin(2 * np.pi * t / 2.0), period=2.0)
+    >>> res.message
+    'steady from t=24 s over 37 cycles of 2 s'
+    >>> res.start_time, res.n_steady, res.cycles.sizes["cycle"]
+    (24.0, 37, 49)
     """
 
     steady: bool

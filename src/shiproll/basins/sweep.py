@@ -71,6 +71,32 @@ def with_parameter(model, excitation, barrier, name, value):
     ``amplitude``: factor on the excitation amplitudes [1]; ``omega``: frequency of the largest
     harmonic term [rad/s] (the others keep their ratios to it, amplitudes are held); ``barrier``: the
     barrier angle [rad]; ``restitution``: a constant coefficient of restitution [1].
+
+    Parameters
+    ----------
+    model : RollModel
+    excitation : Excitation or None
+    barrier : Barrier or None
+    name : {"amplitude", "omega", "barrier", "restitution"}
+    value : float
+        The parameter's value, in the units above.
+
+    Returns
+    -------
+    tuple
+        ``(model, excitation, barrier)``, the parts not named returned as given.
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> from shiproll.basins import with_parameter
+    >>> model, xi, barrier = sr.RollModel(1.0, zeta=0.05), sr.HarmonicMoment(0.3, 0.9), sr.Barrier(-0.3, 0.73)
+    >>> with_parameter(model, xi, barrier, "omega", 1.2)[1].harmonics()   # (amplitude, omega, phase) rows
+    array([[0.3, 1.2, 0. ]])
+    >>> with_parameter(model, xi, barrier, "amplitude", 2.0)[1].harmonics()
+    array([[0.6, 0.9, 0. ]])
+    >>> with_parameter(model, xi, barrier, "restitution", 0.5)[2]
+    Barrier(angle=-0.3, restitution=ConstantRestitution(e=0.5))
     """
     from ..ensemble.systems import forcing_omega
 
