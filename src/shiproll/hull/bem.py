@@ -281,8 +281,17 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
 
     Examples
     --------
-    >>> from shiproll.hull import Hull, radiation  # doctest: +SKIP
-    >>> ds = radiation(Hull.box(10, 4, 3, draught=1.0), [0.5, 1.0, 2.0], kg=1.0)  # doctest: +SKIP
+    A coarse box (44 wetted panels, a second's work; a real hull needs far more):
+
+    >>> from shiproll.hull import Hull, radiation
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> ds = radiation(box, [0.5, 1.0], kg=1.0, lid=False, cache=False, progress=False)
+    >>> ds.attrs["panels"], ds.added_inertia.attrs["units"]
+    (44, 'kg m^2')
+    >>> [f"{x:.4g}" for x in ds.added_inertia.values], [f"{x:.4g}" for x in ds.radiation_damping.values]
+    (['3.951e+04', '3.97e+04'], ['1.858', '161.6'])
+    >>> [f"{x:.4g}" for x in ds.excitation_moment_amplitude.sel(wave_heading=ds.wave_heading[0]).values]  # N m/m
+    ['7123', '2.346e+04']
     """
     import xarray as xr
 
@@ -401,8 +410,26 @@ def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=10
 
     Returns
     -------
-    dict: ``added_inertia``, ``radiation_damping`` -> :class:`shiproll.verification.SternResult`;
-    ``panels`` -> panel counts (fine first).
+    dict
+        ``added_inertia``, ``radiation_damping`` -> :class:`shiproll.verification.SternResult`;
+        ``panels`` -> panel counts (fine first).
+
+    Examples
+    --------
+    Three boxes, each with twice the panel size of the one before (coarse, a few seconds' work):
+
+    >>> import warnings
+    >>> from shiproll.hull import Hull, convergence_study
+    >>> hulls = [Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(4 * k, 2 * k, 2 * k)) for k in (4, 2, 1)]
+    >>> with warnings.catch_warnings():   # no formal order of the BEM is given, so stern warns on U
+    ...     warnings.simplefilter("ignore")
+    ...     study = convergence_study(hulls, 1.0, kg=1.0, ratio=2.0, lid=False, cache=False)
+    >>> study["panels"]
+    [320, 104, 32]
+    >>> study["added_inertia"].kind, study["radiation_damping"].kind
+    ('oscillatory', 'monotonic')
+    >>> round(study["radiation_damping"].order, 2)   # observed order of the damping
+    1.6
     """
     from ..verification import stern
 

@@ -261,6 +261,20 @@ def roll_model(hull, *, kg, kxx=None, inertia=None, displacement=None, draught=N
     Returns
     -------
     HullRollModel
+
+    Examples
+    --------
+    A coarse box barge (44 wetted panels; the BEM runs until ``omega_n`` settles):
+
+    >>> from shiproll.hull import Hull, roll_model
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> built = roll_model(box, kg=1.0, kxx=1.6, lid=False, cache=False)
+    >>> round(built.gm, 4), round(built.omega_n, 4), len(built.iterations)   # m, rad/s, BEM solves
+    (0.8333, 1.5233, 3)
+    >>> f"{built.added_inertia:.4g} kg m^2, zeta {built.model.zeta:.4g}"
+    '3.948e+04 kg m^2, zeta 0.003229'
+    >>> built.model.restoring.scale > 0   # the hull's GZ curve, per unit inertia
+    True
     """
     from ..model import GZCurve, RollModel
     from .bem import radiation
