@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import shiproll
+
+sys.path.insert(0, str(Path(__file__).parent / "_ext"))
 
 project = "shiproll"
 author = "shiproll developers"
@@ -14,6 +19,7 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
     "numpydoc",
+    "cli_reference",  # docs/_ext: the command-line reference, written from the typer app
 ]
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 myst_enable_extensions = ["dollarmath"]
