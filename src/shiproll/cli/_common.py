@@ -15,8 +15,8 @@ console = Console()
 
 
 def fail(message: str) -> None:
-    """Print one sentence as an error and exit with code 2."""
-    console.print(f"[bold red]error:[/] {message}")
+    """Print one sentence as an error and exit with code 2 (the sentence as it is: ``[hull]`` is not markup)."""
+    console.print(f"[bold red]error:[/] {escape(message)}")
     raise typer.Exit(code=2)
 
 

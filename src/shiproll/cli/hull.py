@@ -26,18 +26,30 @@ from ._common import fail as _fail
 SOURCE = typer.Argument(..., help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations")
 KG = typer.Option(..., "--kg", help="height of G above the keel [m]")
 DEPTH = typer.Option(None, "--depth", help="deck height above the keel [m] for a section table")
-UNITS = typer.Option("m", "--units", help="length unit of a mesh file: m, cm, mm, ft, in")
+UNITS = typer.Option(None, "--units", help="length unit of a mesh file: m, cm, mm, ft, in (default: m); a section "
+                     "table is in metres")
 LPP = typer.Option(None, "--lpp", help="length between perpendiculars [m] (default: waterline length)")
 RHO = typer.Option(1025.0, "--rho", help="water density [kg/m^3]")
 
 
-def load_hull(source: Path, *, units="m", depth=None, draught=None, lpp=None, n_girth=24):
-    """A Hull from a mesh file or a CSV section table (by the file's extension)."""
+def load_hull(source: Path, *, units=None, depth=None, draught=None, lpp=None, n_girth=24):
+    """A Hull from a mesh file or a CSV section table (by the file's extension).
+
+    ``units`` (default m) applies to a mesh file only and is refused for a table; a table without ``depth`` gets
+    the deck at 1.5 times its draught, and a line says so.
+    """
     from ..hull.hull import Hull
 
     if source.suffix.lower() in (".csv", ".txt"):
-        return Hull.from_sections(source, depth=depth, lpp=lpp, n_girth=n_girth)
-    return Hull.from_mesh(source, units=units, draught=draught, lpp=lpp)
+        if units is not None:
+            raise ValueError(f"--units applies to mesh files only; a section table is read in metres, so drop "
+                             f"--units {units}")
+        h = Hull.from_sections(source, depth=depth, lpp=lpp, n_girth=n_girth)
+        if depth is None:
+            console.print(f"depth: 1.5 x draught = 1.5 x {h.draught:.4g} m = {h.depth:.4g} m assumed; give --depth",
+                          highlight=False, soft_wrap=True)
+        return h
+    return Hull.from_mesh(source, units=units or "m", draught=draught, lpp=lpp)
 
 
 def _plots(out: Path, result, bem, title):

@@ -137,9 +137,7 @@ def sgisc(
         try:
             std = Standard.from_toml(standard)
         except (ValueError, FileNotFoundError) as exc:
-            from rich.markup import escape
-
-            _fail(escape(str(exc)))
+            _fail(str(exc))  # fail() prints the sentence as it is
     std_wave = std is not None and std.has("level1_wave")
     std_diagram = std is not None and std.has("scatter_diagram")
     parametric = speed is not None or wave_height is not None
@@ -226,9 +224,7 @@ def sgisc(
             result.not_built += part.not_built
             result.lacking += part.lacking
     except (ValueError, TypeError, FileNotFoundError, OSError) as exc:
-        from rich.markup import escape
-
-        _fail(escape(_words(str(exc))))
+        _fail(_words(str(exc)))  # fail() prints the sentence as it is
     output.mkdir(parents=True, exist_ok=True)
     text = _words(result.report())
     (output / "report.txt").write_text(text + "\n")

@@ -1,0 +1,64 @@
+"""What the command line assumes it says, what does not apply it refuses, and its hints print as written."""
+
+import sys
+
+import pytest
+from typer.testing import CliRunner
+
+from shiproll.cli import app
+from shiproll.cli._common import fail
+
+# two stations of a 10 m prism: beam 4 m, draught 2 m, no depth in the table
+STATIONS = "x,beam,draught,area,bilge_radius\n0,4,2,7,1.53\n10,4,2,7,1.53\n"
+
+
+def words(text):
+    return " ".join(text.split())
+
+
+@pytest.fixture
+def table(tmp_path):
+    path = tmp_path / "stations.csv"
+    path.write_text(STATIONS)
+    return path
+
+
+@pytest.fixture
+def no_capytaine(tmp_path, monkeypatch):
+    """An installation without the [hull] extra's Capytaine (and an empty BEM cache)."""
+    monkeypatch.setenv("SHIPROLL_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setitem(sys.modules, "capytaine", None)
+
+
+def test_the_error_prints_square_brackets_as_written(capsys):
+    with pytest.raises(Exception):  # typer.Exit
+        fail("period must be positive [s]; pip install 'shiproll[hull]'")
+    assert words(capsys.readouterr().out) == "error: period must be positive [s]; pip install 'shiproll[hull]'"
+
+
+def test_without_capytaine_the_install_hint_names_the_extra(table, tmp_path, no_capytaine):
+    res = CliRunner().invoke(app, ["hull", str(table), "--depth", "3", "--kg", "1.0", "--kxx", "1.6",
+                                   "-o", str(tmp_path / "o")])
+    assert res.exit_code == 2
+    assert "error: radiation needs Capytaine: pip install 'shiproll[hull]'" in words(res.output)
+
+
+def test_hull_says_the_depth_it_assumed_for_a_table(table, tmp_path, no_capytaine):
+    # the hull is loaded (and the line printed) before the BEM, which this installation lacks
+    args = ["hull", str(table), "--kg", "1.0", "--kxx", "1.6", "-o", str(tmp_path / "o")]
+    res = CliRunner().invoke(app, args)
+    lines = res.output.splitlines()
+    assert "depth: 1.5 x draught = 1.5 x 2 m = 3 m assumed; give --depth" in lines  # one line, unwrapped
+    res = CliRunner().invoke(app, args[:2] + ["--depth", "3.5"] + args[2:])
+    assert "assumed" not in res.output
+
+
+@pytest.mark.parametrize("command", [["hull", "--kxx", "1.6"], ["sgisc", "--speed", "1", "--wave-height", "0.2"]])
+def test_units_are_refused_for_a_section_table(table, tmp_path, command):
+    for unit in ("ft", "furlong"):
+        res = CliRunner().invoke(app, [command[0], str(table), "--kg", "1.0", *command[1:], "--units", unit,
+                                       "-o", str(tmp_path / "o")])
+        assert res.exit_code == 2
+        assert (f"error: --units applies to mesh files only; a section table is read in metres, so drop --units "
+                f"{unit}") in words(res.output)
+    assert not (tmp_path / "o").exists()
