@@ -168,9 +168,13 @@ def read_record(
 
     Examples
     --------
-    >>> ds = read_record("model_test_21337.csv", columns={"roll_angle": "phi"})  # doctest: +SKIP
-    >>> ds.roll_angle.attrs["units"]  # doctest: +SKIP
-    'rad'
+    A record in degrees, written here and read back in rad:
+
+    >>> from pathlib import Path
+    >>> _ = Path("decay.csv").write_text("time,phi\\n0.00,5.0\\n0.01,4.9\\n0.02,4.7\\n0.03,4.4\\n")
+    >>> ds = read_record("decay.csv", columns={"roll_angle": "phi"}, units={"phi": "deg"})
+    >>> ds.roll_angle.attrs["units"], round(float(ds.roll_angle[0]), 6), ds.attrs["sampling_interval"]
+    ('rad', 0.087266, 0.01)
     """
     if not isinstance(path, (str, os.PathLike)):
         raise TypeError(f"path must be a file name (str or pathlib.Path), got {type(path).__name__}")

@@ -22,7 +22,17 @@ def basin_map(ds, ax=None, title=None, mark_attractors=True):
 
     Examples
     --------
-    >>> fig = basin_map(ds)   # doctest: +SKIP
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import shiproll as sr
+    >>> m = sr.RollModel.from_capsize_angle(1.0, 1.2, zeta=0.05)
+    >>> ds = sr.basins.compute(m, sr.HarmonicMoment(0.05, 0.9), phi=(-1.0, 1.0, 12), dphi=(-1.0, 1.0, 12),
+    ...                        periods=30)
+    >>> fig = basin_map(ds, title="a 12 x 12 basin map")
+    >>> [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    ['undecided', 'capsize', 'attractor 0']
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
     """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
