@@ -369,8 +369,15 @@ def haskind_damping(ds, rho=None, g=None, water_depth=None):
 
     Examples
     --------
-    >>> from shiproll.hull.bem import haskind_damping  # doctest: +SKIP
-    >>> b44 = haskind_damping(radiation(hull, [1.0], kg=2.0, heading=np.linspace(0, 2 * np.pi, 24, endpoint=False)))  # doctest: +SKIP
+    >>> import numpy as np
+    >>> from shiproll.hull import Hull, radiation
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(16, 8, 6))
+    >>> ds = radiation(box, [1.5], kg=1.0, heading=np.linspace(0, 2 * np.pi, 24, endpoint=False), lid=False,
+    ...                cache=False, progress=False)
+    >>> [f"{x:.4g}" for x in haskind_damping(ds)], [f"{x:.4g}" for x in ds.radiation_damping.values]  # N m s
+    (['1556'], ['1686'])
+
+    The two agree as the mesh is refined (8 % apart on these 224 panels, 18 % on 44).
     """
     rho = ds.attrs["rho"] if rho is None else rho
     g = ds.attrs["g"] if g is None else g

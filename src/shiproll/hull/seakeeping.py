@@ -126,8 +126,17 @@ def hydrodynamics(hull, omegas, *, kg, draught=None, heading=math.pi / 2, dofs=D
 
     Examples
     --------
-    >>> from shiproll.hull import Hull  # doctest: +SKIP
-    >>> ds = hydrodynamics(Hull.box(10, 4, 3, draught=1.0), [1.0, 2.0], kg=1.0, dofs=("sway", "roll"))  # doctest: +SKIP
+    A coarse box (44 wetted panels):
+
+    >>> from shiproll.hull import Hull
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> ds = hydrodynamics(box, [1.0, 2.0], kg=1.0, dofs=("sway", "roll"), lid=False, cache=False, progress=False)
+    >>> ds.added_mass.dims, ds.influenced_dof.values.tolist()
+    (('omega', 'influenced_dof', 'radiating_dof'), ['sway', 'roll'])
+    >>> [f"{x:.4g}" for x in ds.added_mass.sel(influenced_dof="roll", radiating_dof="roll").values]   # kg m^2
+    ['3.97e+04', '3.867e+04']
+    >>> [f"{x:.4g}" for x in ds.added_mass.sel(influenced_dof="sway", radiating_dof="roll").values]   # kg m
+    ['-865.6', '2927']
     """
     import xarray as xr
 
@@ -461,10 +470,16 @@ def raos(hull, omegas, *, kg, kxx, kyy=None, kzz=None, draught=None, displacemen
 
     Examples
     --------
+    A coarse box free in sway, heave and roll in beam seas of 2 cm amplitude (for the viscous damping):
+
     >>> import numpy as np
-    >>> from shiproll.hull import Hull  # doctest: +SKIP
-    >>> ds = raos(Hull.box(20.0, 6.0, 4.0, draught=2.0), np.linspace(0.4, 2.0, 5), kg=2.5, kxx=2.2)  # doctest: +SKIP
-    >>> ds.rao_amplitude.sel(dof="roll")  # doctest: +SKIP
+    >>> from shiproll.hull import Hull
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> ds = raos(box, [0.8, 1.5, 2.0], kg=1.0, kxx=1.6, wave_amplitude=0.02, lid=False, cache=False, progress=False)
+    >>> ds.dof.values.tolist()
+    ['sway', 'heave', 'roll']
+    >>> np.round(ds.rao_amplitude.sel(dof="roll").values.ravel(), 4)   # rad/m, resonance near 1.52 rad/s
+    array([0.0679, 2.183 , 0.1288])
     """
     if damping not in ("ikeda", "none"):
         raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
@@ -690,9 +705,11 @@ def coupled_roll_model(hull, *, kg, free=BEAM_SEA_DOFS, springs=None, dampers=No
 
     Examples
     --------
-    >>> from shiproll.hull import Hull  # doctest: +SKIP
-    >>> r = coupled_roll_model(Hull.box(20.0, 6.0, 4.0, draught=2.0), kg=2.5, kxx=2.2)  # doctest: +SKIP
-    >>> r.model.omega_n  # doctest: +SKIP
+    >>> from shiproll.hull import Hull
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> r = coupled_roll_model(box, kg=1.0, kxx=1.6, lid=False, cache=False)
+    >>> round(r.model.omega_n, 4), f"{r.added_inertia:.4g}"   # rad/s, kg m^2 (roll alone: 1.5233, 3.948e+04)
+    (1.5227, '3.959e+04')
     """
     import functools
 
