@@ -80,7 +80,9 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=None, omega
     Examples
     --------
     >>> from shiproll.hull import Hull
-    >>> b, info = body(Hull.box(10, 4, 3, draught=1.0), kg=1.0)  # doctest: +SKIP
+    >>> b, info = body(Hull.box(10, 4, 3, draught=1.0), kg=1.0)
+    >>> list(b.dofs), info["panels"], info["lid_panels"], info["refined"]   # wetted panels, lid panels
+    (['Roll'], 152, 20, 0)
     """
     cpt = _capytaine()
     T = hull._resolve_draught(draught, None, 1025.0)

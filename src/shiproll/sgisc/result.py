@@ -62,8 +62,8 @@ class CriterionResult:
     ...                         theta1=math.radians(20.0))
     >>> res.criterion, res.outcome, res.passed
     ('IS Code weather criterion', 'not vulnerable', True)
-    >>> res.steps[6]
-    ('GM', '3.1667 m')
+    >>> dict(res.steps)["GM"]
+    '3.1667 m'
     >>> res.dataset.steady_wind_heeling_lever.attrs["units"]
     'm'
     >>> print(res.report().splitlines()[-1])
