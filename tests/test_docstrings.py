@@ -34,7 +34,7 @@ def test_docstring_examples_run(tmp_path, monkeypatch):
         if result.failed:
             where.append(mod.__name__)
     assert failed == 0, f"docstring examples fail in {where}"
-    assert attempted > 250  # measured: 281 example lines
+    assert attempted > 700  # measured: 782 example lines
 
 
 PUBLIC = ("shiproll", "shiproll.hull", "shiproll.seaway", "shiproll.sgisc", "shiproll.identify", "shiproll.resonance",
