@@ -80,7 +80,9 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=None, omega
     Examples
     --------
     >>> from shiproll.hull import Hull
-    >>> b, info = body(Hull.box(10, 4, 3, draught=1.0), kg=1.0)  # doctest: +SKIP
+    >>> b, info = body(Hull.box(10, 4, 3, draught=1.0), kg=1.0)
+    >>> list(b.dofs), info["panels"], info["lid_panels"], info["refined"]   # wetted panels, lid panels
+    (['Roll'], 152, 20, 0)
     """
     cpt = _capytaine()
     T = hull._resolve_draught(draught, None, 1025.0)
@@ -281,8 +283,17 @@ def radiation(hull, omegas, *, kg, draught=None, heading=math.pi / 2, lid=True, 
 
     Examples
     --------
-    >>> from shiproll.hull import Hull, radiation  # doctest: +SKIP
-    >>> ds = radiation(Hull.box(10, 4, 3, draught=1.0), [0.5, 1.0, 2.0], kg=1.0)  # doctest: +SKIP
+    A coarse box (44 wetted panels, a second's work; a real hull needs far more):
+
+    >>> from shiproll.hull import Hull, radiation
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> ds = radiation(box, [0.5, 1.0], kg=1.0, lid=False, cache=False, progress=False)
+    >>> ds.attrs["panels"], ds.added_inertia.attrs["units"]
+    (44, 'kg m^2')
+    >>> [f"{x:.4g}" for x in ds.added_inertia.values], [f"{x:.4g}" for x in ds.radiation_damping.values]
+    (['3.951e+04', '3.97e+04'], ['1.858', '161.6'])
+    >>> [f"{x:.4g}" for x in ds.excitation_moment_amplitude.sel(wave_heading=ds.wave_heading[0]).values]  # N m/m
+    ['7123', '2.346e+04']
     """
     import xarray as xr
 
@@ -360,8 +371,15 @@ def haskind_damping(ds, rho=None, g=None, water_depth=None):
 
     Examples
     --------
-    >>> from shiproll.hull.bem import haskind_damping  # doctest: +SKIP
-    >>> b44 = haskind_damping(radiation(hull, [1.0], kg=2.0, heading=np.linspace(0, 2 * np.pi, 24, endpoint=False)))  # doctest: +SKIP
+    >>> import numpy as np
+    >>> from shiproll.hull import Hull, radiation
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(16, 8, 6))
+    >>> ds = radiation(box, [1.5], kg=1.0, heading=np.linspace(0, 2 * np.pi, 24, endpoint=False), lid=False,
+    ...                cache=False, progress=False)
+    >>> [f"{x:.4g}" for x in haskind_damping(ds)], [f"{x:.4g}" for x in ds.radiation_damping.values]  # N m s
+    (['1556'], ['1686'])
+
+    The two agree as the mesh is refined (8 % apart on these 224 panels, 18 % on 44).
     """
     rho = ds.attrs["rho"] if rho is None else rho
     g = ds.attrs["g"] if g is None else g
@@ -401,8 +419,26 @@ def convergence_study(hulls, omega, *, kg, ratio, draught=None, lid=True, rho=10
 
     Returns
     -------
-    dict: ``added_inertia``, ``radiation_damping`` -> :class:`shiproll.verification.SternResult`;
-    ``panels`` -> panel counts (fine first).
+    dict
+        ``added_inertia``, ``radiation_damping`` -> :class:`shiproll.verification.SternResult`;
+        ``panels`` -> panel counts (fine first).
+
+    Examples
+    --------
+    Three boxes, each with twice the panel size of the one before (coarse, a few seconds' work):
+
+    >>> import warnings
+    >>> from shiproll.hull import Hull, convergence_study
+    >>> hulls = [Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(4 * k, 2 * k, 2 * k)) for k in (4, 2, 1)]
+    >>> with warnings.catch_warnings():   # no formal order of the BEM is given, so stern warns on U
+    ...     warnings.simplefilter("ignore")
+    ...     study = convergence_study(hulls, 1.0, kg=1.0, ratio=2.0, lid=False, cache=False)
+    >>> study["panels"]
+    [320, 104, 32]
+    >>> study["added_inertia"].kind, study["radiation_damping"].kind
+    ('oscillatory', 'monotonic')
+    >>> round(study["radiation_damping"].order, 2)   # observed order of the damping
+    1.6
     """
     from ..verification import stern
 
