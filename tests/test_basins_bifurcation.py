@@ -74,8 +74,9 @@ def test_figures(sweep):
     for fig in (bplots.basin_map(ds, title="t"), bplots.bifurcation_diagram(sweep)):
         assert fig.axes and fig.axes[-1].get_xlabel()
         matplotlib.pyplot.close(fig)
-    ero = basins.erosion(soft, sr.HarmonicMoment(0.05, 0.9), scales=[0.5, 1.0], phi=(-1.3, 1.3, 8),
-                         dphi=(-1.2, 1.2, 8), periods=10, reference="separatrix")
+    with pytest.warns(sr.ShiprollWarning, match="is set by undecided cells"):  # 10 periods leave cells undecided
+        ero = basins.erosion(soft, sr.HarmonicMoment(0.05, 0.9), scales=[0.5, 1.0], phi=(-1.3, 1.3, 8),
+                             dphi=(-1.2, 1.2, 8), periods=10, reference="separatrix")
     fig = bplots.erosion_curve(ero)
     assert fig.axes[0].get_lines()
     matplotlib.pyplot.close(fig)

@@ -5,6 +5,8 @@ import math
 import numpy as np
 import pytest
 
+from shiproll import ShiprollWarning
+
 cpt = pytest.importorskip("capytaine")
 
 from shiproll.hull import Hull, convergence_study, radiation  # noqa: E402
@@ -67,7 +69,8 @@ def test_small_angle_stiffness_equals_capytaine_hydrostatic_stiffness():
 
 def test_mesh_convergence_study_over_three_meshes(tmp_path, capsys):
     hulls = [Hull.box(length=10.0, beam=4.0, depth=2.0, draught=1.0, n=(4 * k, 2 * k, 2 * k)) for k in (4, 2, 1)]
-    study = convergence_study(hulls, 1.6, kg=1.8, ratio=2.0, cache_dir=tmp_path)
+    with pytest.warns(ShiprollWarning, match="no theoretical order given"):  # one per quantity
+        study = convergence_study(hulls, 1.6, kg=1.8, ratio=2.0, cache_dir=tmp_path)
     assert study["panels"][0] > study["panels"][1] > study["panels"][2]
     for name in ("added_inertia", "radiation_damping"):
         res = study[name]

@@ -6,6 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from shiproll import ShiprollWarning
+
 import shiproll as sr
 from shiproll.hull import Hull, froude_scale
 from shiproll.hull.damping import split_damping
@@ -77,7 +79,8 @@ def test_kvlcc2_natural_frequency_from_the_section_table(cache):
     from shiproll.io import read_record
 
     ds = read_record(DATA / "kvlcc2" / "model_test_21337_roll_24-44s.csv", columns={"roll_angle": "phi"})
-    measured = sr.identify.roll_decay(ds.time.values, ds.roll_angle.values).params["omega_n"]
+    with pytest.warns(ShiprollWarning, match="the residual is structured, not noise"):
+        measured = sr.identify.roll_decay(ds.time.values, ds.roll_angle.values).params["omega_n"]
     print(f"KVLCC2 omega_n predicted {r.omega_n:.4f} rad/s, measured {measured:.4f} rad/s, "
           f"error {100 * (r.omega_n / measured - 1):+.2f} %; GM {froude_scale(r.gm, 'length', lam):.3f} m full scale, "
           f"A44 / I_dry {r.added_inertia / r.dry_inertia:.3f}")

@@ -160,7 +160,7 @@ def _box12(L, B, D):
 def test_a_coarse_box_is_refined_for_the_bem_and_the_counts_reported(tmp_path):
     meshio = pytest.importorskip("meshio")
     v, f = _box12(6.0, 3.0, 2.0)
-    meshio.write_points_cells(str(tmp_path / "box.stl"), v, [("triangle", f)])
+    meshio.write_points_cells(str(tmp_path / "box.stl"), v, [("triangle", f)], binary=True)
     hull = Hull.from_mesh(tmp_path / "box.stl", draught=1.0)
     assert hull.n_panels == 12
     assert hull.cad_panels  # a file's panels: refined by default

@@ -13,6 +13,8 @@ import math
 import numpy as np
 import pytest
 
+from shiproll import ShiprollWarning
+
 import shiproll as sr
 from shiproll.identify.synthetic import measured, wave_record
 
@@ -49,7 +51,8 @@ def test_waves_identified_from_a_gauge_with_their_uncertainty_propagated():
     t, eta = wave_record(COMPONENTS, t_end=T_END, dt=DT, noise=0.003, quantum=0.001, seed=0)
     waves = sr.identify.wave_components(t, eta, n=2)
     _, phi = roll_record(seed=0)
-    fit = sr.identify.forced(t, phi, waves, START)
+    with pytest.warns(ShiprollWarning, match="the residual is structured, not noise"):  # the gauge's fitted waves leave a trace in the roll
+        fit = sr.identify.forced(t, phi, waves, START)
     z = within_two_sigma(fit, {"quadratic_damping": 0.05, "coulomb": 0.84})
     assert all(abs(v) < 2.0 for v in z.values()), z
     assert fit.stderr_waves["coulomb"] > fit.stderr_roll["coulomb"]  # the gauge's error dominates here

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import pytest
 
+from shiproll import ShiprollWarning
+
 import shiproll as sr
 from shiproll.io import read_record
 
@@ -37,7 +39,8 @@ def runs():
 @pytest.fixture(scope="module", params=["linear", "cubic"])
 def identified(runs, request):
     t, phi = runs["21337"]
-    return request.param, sr.identify.roll_decay(t, phi, restoring=request.param)
+    with pytest.warns(ShiprollWarning, match="the residual is structured, not noise"):  # measured: the model misses part of the 40 s decay
+        return request.param, sr.identify.roll_decay(t, phi, restoring=request.param)
 
 
 def test_model_identified_from_run_21337(identified):
@@ -72,7 +75,8 @@ def test_repeat_run_21338_predicted_from_its_own_release(runs, identified):
 
 def test_bundled_subset_identifies():
     ds = read_record(SUBSET, columns={"roll_angle": "phi"})
-    fit = sr.identify.roll_decay(ds.time.values, ds.roll_angle.values)
+    with pytest.warns(ShiprollWarning, match="the residual is structured, not noise"):
+        fit = sr.identify.roll_decay(ds.time.values, ds.roll_angle.values)
     assert fit.success and fit.params["omega_n"] == pytest.approx(2.467, rel=0.005)
     assert 0.08 < fit.params["quadratic_damping"] < 0.15
     assert math.isnan(fit.stderr["zeta"]) and "zeta at its lower bound" in fit.message  # 20 s cannot tell zeta

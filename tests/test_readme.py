@@ -167,6 +167,10 @@ CLAIMS = [
 ]
 
 
+#: The package's warnings a block is expected to give (the identification warns that its residual is structured).
+EXPECTED_WARNINGS = {"model_test_21337_roll_24-44s.csv": "the residual is structured, not noise"}
+
+
 def _check_for(code):
     found = [check for key, check in CLAIMS if key in code]
     assert len(found) == 1, "each README block needs exactly one claim check in tests/test_readme.py"
@@ -176,9 +180,19 @@ def _check_for(code):
 @pytest.mark.parametrize("code", BLOCKS, ids=[f"block{i}" for i in range(len(BLOCKS))])
 def test_readme_example_runs_and_its_printed_claims_hold(code, monkeypatch, capsys):
     monkeypatch.chdir(README.parent)  # the examples are written to run from a checkout
+    import warnings
+
+    import shiproll
+
     check = _check_for(code)
     ns = {}
-    exec(compile(code, str(README), "exec"), ns)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", shiproll.ShiprollWarning)
+        exec(compile(code, str(README), "exec"), ns)
+    ours = [str(w.message) for w in caught if issubclass(w.category, shiproll.ShiprollWarning)]
+    expected = [text for key, text in EXPECTED_WARNINGS.items() if key in code]
+    assert all(any(text in m for text in expected) for m in ours), ours
+    assert all(any(text in m for m in ours) for text in expected), (expected, ours)
     assert capsys.readouterr().out.strip()  # it prints what it says it prints
     check(ns)
 

@@ -7,6 +7,8 @@ import math
 
 import pytest
 
+from shiproll import ShiprollWarning
+
 from shiproll.verification import (
     SternResult,
     ValidationResult,
@@ -41,7 +43,8 @@ def test_monotonic_by_hand_c_equal_one():
 
 
 def test_monotonic_without_theoretical_order_gives_c_one():
-    res = stern(S1, S2, S3, RATIO)
+    with pytest.warns(ShiprollWarning, match="no theoretical order given"):
+        res = stern(S1, S2, S3, RATIO)
     assert res.C == pytest.approx(1.0, rel=1e-12)
     assert res.theoretical_order == pytest.approx(res.p)
     assert res.U == pytest.approx(1.1 * DELTA, rel=1e-12)
@@ -125,8 +128,10 @@ def test_table_row_and_str():
 
 
 def test_sequence_uses_finest_three():
-    assert stern_from_sequence([S1, S2, S3], RATIO).U == pytest.approx(1.1 * DELTA)
-    assert stern_from_sequence((S1, S2, S3, 9.0), RATIO).s3 == S3
+    with pytest.warns(ShiprollWarning, match="no theoretical order given"):
+        assert stern_from_sequence([S1, S2, S3], RATIO).U == pytest.approx(1.1 * DELTA)
+    with pytest.warns(ShiprollWarning, match="no theoretical order given"):
+        assert stern_from_sequence((S1, S2, S3, 9.0), RATIO).s3 == S3
 
 
 def test_time_step_study_calls_dt_dt_r_dt_r2():
@@ -147,7 +152,8 @@ def test_time_step_study_calls_dt_dt_r_dt_r2():
 def test_combine_adds_in_quadrature():
     assert combine(0.003, 0.004) == pytest.approx(0.005)
     assert combine(0.001, 0.002, 0.002) == pytest.approx(0.003)
-    assert combine(stern(S1, S2, S3, RATIO), 0.0) == pytest.approx(1.1 * DELTA)
+    with pytest.warns(ShiprollWarning, match="no theoretical order given"):
+        assert combine(stern(S1, S2, S3, RATIO), 0.0) == pytest.approx(1.1 * DELTA)
     assert math.isnan(combine(0.001, stern(1.0, 1.05, 1.06, 2.0)))
 
 

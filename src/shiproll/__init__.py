@@ -26,6 +26,7 @@ from .excitation import (
     WaveComponent,
     WaveExcitation,
 )
+from ._validation import ShiprollWarning
 from .model import GZCurve, RollModel
 from .result import SimulationResult
 from .simulate import simulate
@@ -35,8 +36,8 @@ from ._version import __version__
 __all__ = [
     "Barrier", "ConstantMoment", "ConstantRestitution", "Excitation", "ExponentialRestitution", "GZCurve",
     "HarmonicMoment", "IrregularSea", "RandomRestitution", "RestitutionLaw", "RestoringModulation", "RollModel",
-    "SimulationResult", "SumExcitation", "TabulatedExcitation", "TabulatedRestitution", "WaveComponent", "WaveExcitation",
-    "simulate",
+    "ShiprollWarning", "SimulationResult", "SumExcitation", "TabulatedExcitation", "TabulatedRestitution",
+    "WaveComponent", "WaveExcitation", "simulate",
 ]
 
 

@@ -11,6 +11,22 @@ import warnings
 import numpy as np
 
 
+class ShiprollWarning(UserWarning):
+    """The package's own warnings (a result to read with care, an input that looks like another unit, a store
+    repaired): filter them with ``warnings.simplefilter("ignore", shiproll.ShiprollWarning)`` or turn them into
+    errors with ``"error"``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     warn_if_degrees("y0[0]", 30.0)
+    >>> caught[0].category.__name__
+    'ShiprollWarning'
+    """
+
+
 def finite_float(name: str, value) -> float:
     """Return ``value`` as a finite float, or raise saying which argument is wrong."""
     try:
@@ -72,7 +88,7 @@ def warn_if_degrees(name: str, angle: float, limit: float = 2.0 * math.pi) -> No
         warnings.warn(
             f"{name}={angle} rad looks like degrees ({math.degrees(angle):.0f} deg as radians); "
             f"the API takes radians: pass math.radians({angle}) if you meant degrees",
-            UserWarning,
+            ShiprollWarning,
             stacklevel=3,
         )
 

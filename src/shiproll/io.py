@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from ._validation import ShiprollWarning
 from ._metadata import VARIABLES, attrs
 
 __all__ = ["read_record", "UNITS"]
@@ -286,7 +287,7 @@ def read_record(
                 warnings.warn(
                     f"{path}: column {col!r} read as {var} reaches {np.nanmax(np.abs(data[var])):.3g} rad, which "
                     f"looks like degrees; pass units={{{col!r}: 'deg'}} if it is in degrees",
-                    UserWarning,
+                    ShiprollWarning,
                     stacklevel=2,
                 )
         else:

@@ -10,7 +10,7 @@ import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from ._validation import bounded, finite_array, finite_float, nonnegative_float, positive_float
+from ._validation import bounded, finite_array, finite_float, nonnegative_float, positive_float, ShiprollWarning
 from .constants import G
 
 G_STANDARD = G  # the package's gravity (shiproll.constants.G), under its former name
@@ -163,7 +163,7 @@ class RollModel:
                     f"omega_n**2={self.omega_n**2:.4g} differs from the GZ curve's initial slope "
                     f"scale*GM={g1:.4g} 1/s^2 by more than 1 %; the curve is used for restoring and "
                     "omega_n for the damping ratio",
-                    UserWarning,
+                    ShiprollWarning,
                     stacklevel=3,
                 )
         else:

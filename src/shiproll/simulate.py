@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 
 from ._validation import (LARGEST, count, finite_array, fixed_step_value, max_step_value, pair,
-                          positive_float, tolerance)
+                          positive_float, tolerance, ShiprollWarning)
 from .barrier import Barrier, ConstantRestitution
 from .engine import integrate as _eng
 from .engine.pack import pack_system
@@ -59,7 +59,7 @@ def _check_problem(model, excitation, barrier, y0, t_span, t_eval, rtol, atol, m
         raise ValueError(f"the initial roll velocity {y0[1]:g} rad/s is beyond {LARGEST:g} rad/s, where the equation "
                          "overflows in double precision; check the units")
     if abs(y0[0]) > 2 * math.pi:
-        warnings.warn(f"initial roll angle {y0[0]} rad looks like degrees; the API takes radians", UserWarning, stacklevel=3)
+        warnings.warn(f"initial roll angle {y0[0]} rad looks like degrees; the API takes radians", ShiprollWarning, stacklevel=3)
     ts = finite_array("t_span", t_span)
     if ts.shape != (2,) or not ts[1] > ts[0]:
         got = ", ".join(f"{float(v):g}" for v in np.atleast_1d(ts))

@@ -17,7 +17,7 @@ import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from ._validation import finite_float, positive_float
+from ._validation import finite_float, positive_float, ShiprollWarning
 
 __all__ = [
     "SternResult",
@@ -238,7 +238,7 @@ def stern(s1, s2, s3, ratio, order=None, theoretical_order=None) -> SternResult:
                    "give the formal order of the scheme (theoretical_order=, on the command line --order-th)")
         warnings.warn(f"stern: no theoretical order given, so C = 1 and U = 1.1 |delta| = {U:.4g}; with the formal "
                       "order of the scheme U can be several times larger: pass theoretical_order= (--order-th)",
-                      UserWarning, stacklevel=2)
+                      ShiprollWarning, stacklevel=2)
     return SternResult(**common, R=R, kind="monotonic", p=p, order=used, theoretical_order=p_th, delta=delta, C=C,
                        U=U, U_percent=_percent(U, s1), corrected=s1 - delta,
                        message=f"monotonic convergence (R = {R:.4g}): order p = {p:.4g}, delta = {delta:.4g}, "

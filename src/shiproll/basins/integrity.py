@@ -28,6 +28,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
+from .._validation import ShiprollWarning
 from .._metadata import attrs
 
 
@@ -125,7 +126,7 @@ def integrity(ds, attractor=0, reference=None) -> xr.Dataset:
             if lim_u > lim * (1 + 1e-9):
                 warnings.warn(f"LIM = {lim:.3g} is set by undecided cells (label -2) next to the basin of attractor "
                               f"{attractor}; counted in it would be {lim_u:.3g}: give the cells more periods",
-                              UserWarning, stacklevel=2)
+                              ShiprollWarning, stacklevel=2)
     out = xr.Dataset({
         "gim": ((), float(gim), {**attrs("gim"), "definition": DEFINITIONS["gim"]}),
         "lim": ((), float(lim), {**attrs("lim"), "definition": DEFINITIONS["lim"]}),

@@ -15,6 +15,7 @@ import socket
 import time
 import warnings
 from pathlib import Path
+from .._validation import ShiprollWarning
 
 try:
     import fcntl
@@ -89,7 +90,7 @@ class StoreLock:
                     os.close(fd)
                     self._refuse(old)
                 warnings.warn(f"took over the stale lock of the {self.kind} {self.store}, {self.path}, left by process {old.get('pid')} on host "
-                              f"{old.get('host')}, which no longer holds it", UserWarning, stacklevel=4)
+                              f"{old.get('host')}, which no longer holds it", ShiprollWarning, stacklevel=4)
             os.ftruncate(fd, 0)
             os.write(fd, json.dumps(me).encode())
             os.fsync(fd)

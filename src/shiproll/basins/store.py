@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._validation import ShiprollWarning
 from .._metadata import attrs
 from .lock import StoreLock
 from .tiles import CELL_VARS, DIMS, FINAL_VARS, TAIL, TAIL_VARS
@@ -154,7 +155,7 @@ class ZarrSink:
             self.done[self.report.ok] = True
             for k, why in sorted(self.report.damaged.items()):
                 warnings.warn(f"tile {k} of the basin store {self.path} is damaged ({why}); computing it again",
-                              UserWarning, stacklevel=3)
+                              ShiprollWarning, stacklevel=3)
                 self._clear_tile(k)
         except BaseException:
             self.lock.release()

@@ -26,4 +26,25 @@ COMMAND_MODULES = (run, records, identify, resonance, global_dynamics, hull, sea
 for _module in COMMAND_MODULES:
     _module.register(app)
 
+
+@app.callback()
+def _warnings_as_lines() -> None:
+    """The package's warnings reach a command's user as one line each (``warning: ...``), never as an error."""
+    import warnings
+
+    from .._validation import ShiprollWarning
+    from ._common import console
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, ShiprollWarning):
+            from rich.markup import escape
+
+            console.print(escape(f"warning: {message}"))
+        else:
+            original(message, category, filename, lineno, file, line)
+
+    original = warnings.showwarning
+    warnings.showwarning = show
+    warnings.simplefilter("default", ShiprollWarning)
+
 __all__ = ["app", "COMMAND_MODULES"]

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_array, positive_float
+from .._validation import finite_array, positive_float, ShiprollWarning
 from ..constants import G
 
 CACHE_VERSION = 2
@@ -113,7 +113,7 @@ def body(hull, *, kg, draught=None, lid=True, dofs=("Roll",), refine=None, omega
             w_ok = math.sqrt(2 * math.pi * g / lam)
             warnings.warn(f"{hull.name}: BEM panels refined to at most {MAX_FACES} faces (radius {radius:.3g} m "
                           f"against the {wanted:.3g} m wanted); frequencies above about {w_ok:.3g} rad/s are "
-                          "resolved with fewer than 8 panels per wavelength", stacklevel=3)
+                          "resolved with fewer than 8 panels per wavelength", ShiprollWarning, stacklevel=3)
         if len(f) != full.nb_faces:
             mesh = immersed(cpt.Mesh(v, f, name=hull.name, auto_check=False))
     g_point = (xg, 0.0, float(kg) - T)

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .._validation import heel_angles, positive_float
+from .._validation import heel_angles, positive_float, ShiprollWarning
 from . import hydrostatics as hs
 from .mesh import checked_surface, read
 from .sections import Sections, loft, read_table
@@ -26,7 +26,7 @@ def _warn_radii(st, name):
         rows = ", ".join(f"x = {x:g} m: {g:.4g} m given, {r:.4g} m from the area"
                          for x, g, r in zip(st["x"][off], given[off], implied[off]))
         warnings.warn(f"{name}: the bilge radii of {int(off.sum())} stations do not give their areas ({rows}); the "
-                      "loft keeps the areas, Ikeda's damping uses the radii given", UserWarning, stacklevel=3)
+                      "loft keeps the areas, Ikeda's damping uses the radii given", ShiprollWarning, stacklevel=3)
 
 
 # the hydrostatic surface of a hull from sections: stations every quarter of the table's spacing (beam,
@@ -182,7 +182,7 @@ class Hull:
                 f"the section forms dip {-min(zh, zb):.4g} m below the keel (Lewis forms with an area coefficient "
                 "near 1); the keel is moved to the lowest point and the waterline kept where the table has it; "
                 "use form='auto' or give bilge radii",
-                UserWarning, stacklevel=2)
+                ShiprollWarning, stacklevel=2)
         draught -= min(zh, 0.0)
         v, tri, _ = checked_surface(vh, th, source=name)  # keel at z = 0: the hydrostatic surface's lowest point
         vb, _, pan = checked_surface(vb, tb, source=name)

@@ -14,6 +14,7 @@ import warnings
 
 import numpy as np
 
+from .._validation import ShiprollWarning
 from .clipping import solve_plane_offset, submerged_sums as submerged_integrals
 
 from ..constants import G
@@ -142,7 +143,7 @@ def warn_negative_gm(gm, phi, gz):
     warnings.warn(
         f"GM = {gm:.4g} m is negative (KG above the metacentre): the ship is unstable upright and {where}; "
         "lower KG if this is not intended",
-        UserWarning,
+        ShiprollWarning,
         stacklevel=3,
     )
     return loll

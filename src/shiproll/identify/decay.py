@@ -11,7 +11,7 @@ import xarray as xr
 from scipy.optimize import lsq_linear
 
 from .._metadata import attrs
-from .._validation import finite_array, finite_float, tolerance
+from .._validation import finite_array, finite_float, tolerance, ShiprollWarning
 from ..model import RollModel
 from . import _peaks, _simfit
 from .decay_start import _check_record, _locate, find_release
@@ -298,7 +298,7 @@ def roll_decay(t, phi, *, parts=("linear", "quadratic"), restoring="linear", off
         hint = ("try restoring='cubic' or other damping parts" if restoring == "linear"
                 else "try other damping parts or a shorter record")
         fit.notes.append(check.sentence(hint))
-        warnings.warn(check.sentence(hint), UserWarning, stacklevel=2)
+        warnings.warn(check.sentence(hint), ShiprollWarning, stacklevel=2)
     return fit
 
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .._validation import finite_array
+from .._validation import finite_array, ShiprollWarning
 from ..barrier import Barrier
 from ..excitation import Excitation, WaveComponent, WaveExcitation
 from ..model import RollModel
@@ -255,7 +255,7 @@ def forced(t, phi, excitation, model, params=("quadratic_damping", "coulomb"), *
     if check.structured:
         sentence = check.sentence("fit other coefficients, check the waves, or pass window=(start, stop)")
         out.notes.append(sentence)
-        warnings.warn(sentence, UserWarning, stacklevel=2)
+        warnings.warn(sentence, ShiprollWarning, stacklevel=2)
     return out
 
 

@@ -26,7 +26,7 @@ import warnings
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_array, nonnegative_float, positive_float
+from .._validation import finite_array, nonnegative_float, positive_float, ShiprollWarning
 from .._validation import heel_angles as heel_angles_checked
 from ..hull.clipping import solve_plane_offset
 from ..hull.hydrostatics import heel_frames, upright
@@ -187,7 +187,7 @@ def gz_in_waves(hull, *, wave_length, wave_height, crest_positions, heel_angles=
     if failed:
         warnings.warn(f"the hull could not be balanced in the wave at {failed} of {angles.size * xc.size} "
                       "(heel, crest) points, left NaN; the wave may lift the hull out or submerge the deck",
-                      UserWarning, stacklevel=2)
+                      ShiprollWarning, stacklevel=2)
     calm_gm = float(calm["centroid"][2]) + _calm_bm(calm, vol) - float(kg)
     cp, ha = ("crest_position",), ("crest_position", "heel_angle")
     ds = xr.Dataset(

@@ -8,6 +8,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
+from ..._validation import ShiprollWarning
 from . import simplified as _simp
 from .bilge_keel import as_bilge_keels, bilge_keel_damping
 from .eddy import IKEDA_1978, EddyVariant, eddy_damping, eddy_speed_factor
@@ -41,7 +42,7 @@ def check_inputs(omega, phi_a, speed, length, g):
                          f"not degrees (use numpy.radians({phi.max():g}))")
     if np.any(phi > math.radians(30.0)):
         warnings.warn(f"roll amplitude {math.degrees(phi.max()):.0f} deg: Ikeda's components were built from "
-                      "tests below about 30 deg; treat the result as an extrapolation", UserWarning, stacklevel=3)
+                      "tests below about 30 deg; treat the result as an extrapolation", ShiprollWarning, stacklevel=3)
     if not (math.isfinite(speed) and speed >= 0):
         raise ValueError(f"speed must be >= 0 m/s, got {speed!r}")
     froude = speed / math.sqrt(g * length)

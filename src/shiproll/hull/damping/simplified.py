@@ -18,6 +18,7 @@ import math
 import warnings
 
 import numpy as np
+from ..._validation import ShiprollWarning
 
 RANGES = {
     "C_b": (0.5, 0.85), "B/d": (2.5, 4.5), "OG/d": (-1.5, 0.2), "C_m": (0.9, 0.99),
@@ -123,6 +124,6 @@ def check_ranges(values: dict) -> list[str]:
         if not (lo - 1e-9 <= v <= hi + 1e-9):
             out.append(f"{key} = {v:.4g} is outside the published range [{lo}, {hi}] of the simplified method")
     for line in out:
-        warnings.warn(line + " (Kawahara et al. 2009); its result is an extrapolation there", UserWarning,
+        warnings.warn(line + " (Kawahara et al. 2009); its result is an extrapolation there", ShiprollWarning,
                       stacklevel=3)
     return out
