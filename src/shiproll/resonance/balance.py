@@ -61,6 +61,13 @@ class BalanceSolution:
     sticks : bool
         Whether the solution would stick at a velocity zero (``|xi - G| <= M_f`` there): then the balance,
         which assumes continuous motion, does not describe the simulated motion.
+
+    Examples
+    --------
+    >>> import shiproll as sr
+    >>> s = harmonic_balance(sr.RollModel(1.0, zeta=0.05), 0.01, 1.0, harmonics=3)
+    >>> s.harmonics, round(s.fundamental_amplitude, 9), s.converged, s.sticks
+    (3, 0.1, True, False)
     """
 
     omega: float
