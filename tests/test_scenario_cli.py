@@ -19,7 +19,7 @@ runner = CliRunner()
 
 
 def test_tank_examples_load_with_the_reference_set_up():
-    files = sorted(EXAMPLES.glob("*.toml"))
+    files = sorted(EXAMPLES.glob("tank_*.toml"))  # the floe cases are the demo's own
     angles = set()
     for f in files:
         sc = Scenario.load(f)
@@ -30,7 +30,7 @@ def test_tank_examples_load_with_the_reference_set_up():
         h = exc.harmonics(model)
         omegas = sorted(h[h[:, 1] > 0, 1])
         assert omegas[0] == pytest.approx(4.8) and len(omegas) == 2  # wave maker at 2.4 rad/s + reflection
-        assert (h[:, 1] == 0).sum() == 1  # the constant moment of the calibration (issue 13)
+        assert (h[:, 1] == 0).sum() == 1  # the constant moment of the calibration
         if barrier is not None:
             assert barrier.restitution.e == 0.73
             angles.add(round(math.degrees(barrier.angle)))
@@ -132,11 +132,35 @@ def test_cli_reports_bad_input_in_one_sentence(tmp_path):
 def test_cli_demo_and_tank(tmp_path):
     result = runner.invoke(app, ["demo", "-o", str(tmp_path / "demo")])
     assert result.exit_code == 0, result.output
-    assert len(list((tmp_path / "demo").glob("*/result.nc"))) == 5
+    assert len(list((tmp_path / "demo").glob("*/result.nc"))) == 7
+    assert (tmp_path / "demo" / "basin_map.png").stat().st_size > 10_000
+    text = " ".join(result.output.split())
+    assert "floe_leaning: chattering down onto the floe" in text and "settle on the impacting orbit" in text
     result = runner.invoke(app, ["tank", "--length", "10", "--depth", "1", "--modes", "2"])
     k = 2 * 2 * math.pi / 10.0  # mode 2: omega^2 = k g tanh(k H), with the package's g
     assert result.exit_code == 0 and f"{math.sqrt(k * sr.constants.G * math.tanh(k)):.4f}" in result.output
     assert "[rad/s]" in runner.invoke(app, ["tank", "--help"]).output
+
+
+def test_the_demos_floe_cases_show_what_they_say():
+    """One impact per forcing period once settled; leaning on the floe: chattering, sticks at the floe that
+    recur, most of the time at rest, no capsize."""
+    from shiproll.scenario import Scenario
+
+    ex = Path(sr.__file__).parent / "examples"
+    one = Scenario.load(ex / "floe_bouncing.toml")
+    res = one.run()
+    late = res.impacts["time"] > 30.0
+    periods = 30.0 * 4.8 / (2 * math.pi)
+    assert not res.capsized and abs(late.sum() / periods - 1.0) < 0.05
+    ds = res.to_xarray()
+    settled = ds.roll_angle.values[ds.time.values > 30.0]
+    assert math.degrees(settled.max()) == pytest.approx(40.3, abs=0.5) and math.degrees(settled.min()) >= -10.0 - 1e-9
+    lean = Scenario.load(ex / "floe_leaning.toml").run()
+    at_floe = lean.sticks[lean.sticks["kind"] == "barrier"]
+    assert not lean.capsized and len(at_floe) >= 10 and len(lean.impacts) > 50
+    assert lean.summary(2 * math.pi / 1.5)["stick_time_s"] > 0.5 * 60.0
+    assert "chattering" in Scenario.load(ex / "floe_leaning.toml").shows
 
 
 def test_sloshing_frequency_formula():

@@ -31,6 +31,11 @@ import calibration as cal  # noqa: E402
 
 BARRIERS_DEG = (-40, -30, -20, -10)
 RUN_LENGTH = 60.0  # s, as the demo always ran
+#: what the case shows, for shiproll demo's table (the scenario's ``shows``)
+SHOWS = {None: "the reference experiments' free roll, reached only with a moment far steeper than a tank wave "
+               "(see shiproll tank-study)",
+         "barrier": "the paper's model at the calibrated excitation capsizes after its first impacts, where the tank "
+                    "model did not: its coefficients cannot explain both observations (see shiproll tank-study)"}
 #: one sentence of the consistency study (shiproll.tank_study) per case: (motor speed, barrier angle [deg])
 FINDINGS = {
     (2.4, None): (
@@ -104,6 +109,7 @@ TEMPLATE = """\
 {finding}
 name = "{name}"
 description = "omega_n 4.2 rad/s, zeta 0.14, a 0.05, M_f 0.84 1/s^2, capsize at 82 deg{e_words}; waves at {w1:g} rad/s (wave maker at {speed:g} rad/s) plus a reflected component at {w2:g} rad/s, calibrated excitation"
+shows = "{shows}"
 
 [model]
 omega_n = 4.2             # rad/s
@@ -173,7 +179,8 @@ def render(fit, angle=None):
         w2=p["omega_2"], h2=round(p["reflection_ratio"] * cal.H1, 6),
         barrier_block="" if angle is None else BARRIER_BLOCK.format(angle=angle),
         t0=t0, run=RUN_LENGTH, phi0=phi0, phase1=shifted_phase(p["omega_1"], 0.0, t0),
-        phase2=shifted_phase(p["omega_2"], p["reflected_phase_deg"], t0), finding=finding_lines(speed, angle))
+        phase2=shifted_phase(p["omega_2"], p["reflected_phase_deg"], t0), finding=finding_lines(speed, angle),
+        shows=SHOWS[None if angle is None else "barrier"])
 
 
 def finding_lines(speed, angle) -> str:

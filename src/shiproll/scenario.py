@@ -313,6 +313,7 @@ class Scenario(_Spec):
 
     name: str = ""
     description: str = ""
+    shows: str = Field("", description="what the case shows, in one sentence (printed by shiproll demo)")
     model: ModelSpec
     excitation: ExcitationSpec = ExcitationSpec()
     barrier: BarrierSpec | None = None

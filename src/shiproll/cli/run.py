@@ -36,6 +36,17 @@ def write_run(scenario, result, out: Path) -> dict:
     return summary
 
 
+def _status_word(code) -> str:
+    """The run's status in words (``ran`` to the end, ``capsized``, ...), from the one table of codes."""
+    from .. import status
+
+    try:
+        code = int(code)
+    except (TypeError, ValueError):
+        return str(code)
+    return {status.DONE: "ran", status.CAPSIZED: "capsized"}.get(code, status.MEANINGS.get(code, str(code)))
+
+
 def _summary_table(rows: list[dict]) -> Table:
     """One row per run; compact (two-line headers, no vertical rules) so it reads at 80 columns, and the case
     column never cut (also when the output is piped, where rich assumes 80 columns)."""
@@ -50,7 +61,7 @@ def _summary_table(rows: list[dict]) -> Table:
         table.add_column(escape(col), justify="right" if col != "status" else "left", no_wrap=True)
     for s in rows:
         table.add_row(
-            escape(str(s["case"])), escape(str(s["status"])), f"{s['min_roll_angle_deg']:.2f}",
+            escape(str(s["case"])), escape(_status_word(s["status"])), f"{s['min_roll_angle_deg']:.2f}",
             f"{s['max_roll_angle_deg']:.2f}", str(s["impacts"]), f"{s.get('impacts_per_forcing_period', float('nan')):.3f}",
             f"{s['stick_time_s']:.3f}", "-" if not s["capsized"] else f"{s['capsize_time_s']:.3f}",
         )
@@ -92,23 +103,55 @@ def simulate(
 def demo(
     output: Path = typer.Option(Path("shiproll-demo"), "-o", "--output", help="folder for the demo results"),
 ):
-    """Run the tank set-up of the reference experiments (barrier at -40, -30, -20, -10 deg and none)."""
+    """What the package does, in a minute: a ship against an ice floe (one impact per period; chattering and
+    sticking that last), the tank set-up of the reference experiments, and a basin map of safe starts."""
     from ..scenario import Scenario
 
     files = sorted(_examples_dir().glob("*.toml"))
-    rows = []
+    rows, shows = [], []
     if not engine_cached():
         console.print(COMPILE_NOTE)
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
                   console=console) as progress:
-        task = progress.add_task("tank cases", total=len(files))
+        task = progress.add_task("cases", total=len(files) + 1)
         for f in files:
             sc = Scenario.load(f)
-            progress.update(task, description=f"{sc.name:34s}")
+            progress.update(task, description=f"{sc.name[:34]:34s}")
             rows.append(write_run(sc, sc.run(), output / f.stem))
+            shows.append((f.stem, sc.shows))
             progress.advance(task)
+        progress.update(task, description=f"{'basin map':34s}")
+        basin = _demo_basins(_examples_dir() / DEMO_BASIN, output / "basin_map.png")
+        progress.advance(task)
     console.print(_summary_table(rows))
-    console.print(f"Results (result.nc, summary.json, PNGs per case) are in [bold]{output.resolve()}[/]")
+    for stem, text in shows:
+        if text:
+            console.print(escape(f"{stem}: {text}"), soft_wrap=True)
+    console.print(escape(basin), soft_wrap=True)
+    console.print(f"Results (result.nc, summary.json, PNGs per case; basin_map.png) are in [bold]{output.resolve()}[/]")
+
+
+#: the case whose basin of safe starts the demo maps
+DEMO_BASIN = "floe_bouncing.toml"
+
+
+def _demo_basins(path: Path, png: Path) -> str:
+    """A 48 x 48 basin map of a scenario's starts (30 forcing periods each); returns the line the demo prints."""
+    from .. import basins as bs
+    from ..plotting import basins as plots
+    from ..scenario import Scenario
+    from ._common import agg, save_figure
+
+    sc = Scenario.load(path)
+    model, exc, barrier, _ = sc.build()
+    ds = bs.compute(model, exc, barrier, phi=(math.radians(-10.0), math.radians(80.0), 48), dphi=(-6.0, 6.0, 48),
+                    periods=30)
+    agg()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    save_figure(plots.basin_map(ds, title=sc.name), png)
+    safe = float(ds.fraction.sel(outcome=[o for o in ds.outcome.values if o >= 0]).sum())
+    return (f"{path.stem}: basin map of 48 x 48 starts (-10..80 deg, -6..6 rad/s, 30 periods each): "
+            f"{100 * safe:.1f} % settle on the impacting orbit, the rest capsize ({png.name})")
 
 
 def tank(
