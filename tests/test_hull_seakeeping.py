@@ -108,6 +108,38 @@ def test_viscous_damping_is_iterated_to_the_roll_amplitude(barge, coupled):
     assert np.all(large.rao_amplitude.sel(dof="roll").values < small.rao_amplitude.sel(dof="roll").values)
 
 
+def test_only_the_final_roll_amplitude_warns(barge, coupled):
+    """The root search tries roll amplitudes the response never reaches; a damping law that warns above some
+    amplitude (Ikeda's beyond its tests) is heard only where the iterated amplitude itself is beyond it."""
+    import warnings
+
+    M, C = _loading(barge, sk.BEAM_SEA_DOFS)
+    ikeda = sk.viscous_roll_damping(barge, kg=KG)
+
+    def visc(omega, phi_a):              # a strongly amplitude-dependent law, so the search ranges widely
+        return 50.0 * ikeda(omega, phi_a)
+
+    out = sk.solve_motions(coupled, M, C, viscous=visc, wave_amplitude=0.1)
+    phi = out.roll_amplitude.values[:, 0]
+
+    def law(limit):
+        def damping(omega, phi_a):
+            if phi_a > limit:
+                warnings.warn(f"roll amplitude {phi_a:.3g} rad beyond the law", UserWarning, stacklevel=2)
+            return visc(omega, phi_a)
+        return damping
+
+    undamped = 0.1 * sk.solve_motions(coupled, M, C).rao_amplitude.sel(dof="roll").values[:, 0]
+    limit = 1.05 * phi.max()
+    assert np.any(undamped > limit)          # the search does try amplitudes beyond the limit
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        quiet = sk.solve_motions(coupled, M, C, viscous=law(limit), wave_amplitude=0.1)
+    np.testing.assert_allclose(quiet.roll_amplitude.values, out.roll_amplitude.values, rtol=1e-12)
+    with pytest.warns(UserWarning, match="beyond the law"):
+        sk.solve_motions(coupled, M, C, viscous=law(0.95 * phi.max()), wave_amplitude=0.1)
+
+
 def test_effective_roll_equation_gives_the_coupled_roll(barge, coupled):
     M, C = _loading(barge, sk.BEAM_SEA_DOFS)
     springs = {"sway": 5e3}

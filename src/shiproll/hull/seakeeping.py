@@ -20,6 +20,7 @@ relation); Ikeda, Himeno & Tanaka (1978), Report 00405, Univ. of Osaka Prefectur
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -394,14 +395,17 @@ def solve_motions(hydro, mass, stiffness, *, free=None, springs=None, dampers=No
                     return p - amp[i] * abs(response(viscous(w, p), f)[r])
 
                 lo = 1e-6 * max(amp[i] * k[i], 1e-12)
-                hi = amp[i] * abs(response(viscous(w, lo), f)[r])
-                hi = min(max(hi, 2 * lo), 0.5 * math.pi)
-                if excess(hi) < 0:   # the response passes 90 degrees: linear theory does not hold there
-                    p = hi
-                elif excess(lo) >= 0:
-                    p = lo
-                else:
-                    p = brentq(excess, lo, hi, xtol=tol * hi * 1e-3, rtol=tol)
+                with warnings.catch_warnings():
+                    # the search tries amplitudes the response never reaches: only the root's warnings count
+                    warnings.simplefilter("ignore", UserWarning)
+                    hi = amp[i] * abs(response(viscous(w, lo), f)[r])
+                    hi = min(max(hi, 2 * lo), 0.5 * math.pi)
+                    if excess(hi) < 0:   # the response passes 90 degrees: linear theory does not hold there
+                        p = hi
+                    elif excess(lo) >= 0:
+                        p = lo
+                    else:
+                        p = brentq(excess, lo, hi, xtol=tol * hi * 1e-3, rtol=tol)
                 bv[i, j] = viscous(w, p)
                 X[i, j] = response(bv[i, j], f)
             if r is not None:
