@@ -12,11 +12,12 @@ Every function takes ``ax=`` (a new figure is made when None) and returns the fi
 * :mod:`.seaway` — seaway statistics: ``exceedance_curve``.
 * :mod:`.sgisc` — the stability criteria: ``weather_criterion``, ``sea_states``, ``check1_cases``, ``check2_speeds``;
 * :mod:`.hull` — a hull's roll model: ``gz_curve``, ``radiation``, ``damping_components``;
+* :mod:`.seakeeping` — coupled seakeeping: ``rao_comparison``, predicted against measured RAOs;
 * :mod:`.tank_study` — the tank consistency study: ``outcome_map``, ``band_chart``, ``restoring_shapes``.
 """
 
-from . import basins, hull, parametric, records, resonance, seaway, sgisc, simulation, tank_study
+from . import basins, hull, parametric, records, resonance, seakeeping, seaway, sgisc, simulation, tank_study
 from .simulation import phase_portrait, time_history
 
-__all__ = ["basins", "hull", "parametric", "records", "resonance", "seaway", "sgisc", "simulation", "tank_study",
-           "time_history", "phase_portrait"]
+__all__ = ["basins", "hull", "parametric", "records", "resonance", "seakeeping", "seaway", "sgisc", "simulation",
+           "tank_study", "time_history", "phase_portrait"]
