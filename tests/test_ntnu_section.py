@@ -251,3 +251,22 @@ def test_mesh_convergence_of_what_is_reported(full, loading, ex, bem_cache, coar
     want = {r["file"]: r["predicted"] for r in ex.comparison(full, M, C, visc, rows)}
     for r in ex.comparison(coarse, M, C, visc, rows):
         assert r["predicted"] == pytest.approx(want[r["file"]], rel=0.02), r["file"]
+
+
+def test_the_readme_quotes_the_validation_page():
+    """The README's NTNU figures are the validation page's (which a slow test checks against the example)."""
+    import re
+
+    from _docs import README, page
+
+    text = page("validation.md")
+    pct = {k: abs(float(v)) for k, v in re.findall(r"^(GM|natural roll period, B|natural roll period, sway fixed)"
+                                                    r"[^(]*\(measured [\d.]+, ([+-][\d.]+) %\)", text, re.M)}
+    rows = [[c.strip() for c in line.strip().strip("|").split("|")] for line in text.splitlines()
+            if line.startswith(("| B |", "| sway fixed |"))]
+    ratios = [float(r[6]) for r in rows if len(r) == 11 and r[10] == ""]  # outside the transient band, not doubtful
+    assert len(pct) == 3 and len(ratios) == 14
+    readme = " ".join(README.read_text().split())
+    assert (f"GM within {pct['GM']:.2f} %, natural roll periods within {pct['natural roll period, B']:.2f} % (sway "
+            f"free) and {pct['natural roll period, sway fixed']:.2f} % (sway fixed), roll RAOs outside the transient "
+            f"band {min(ratios):.2f}-{max(ratios):.2f} times the measured") in readme
