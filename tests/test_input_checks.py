@@ -102,3 +102,36 @@ def test_tolerances_too_small_to_scale_an_error_and_text_capsize_angles_are_one_
         sr.simulate(model, y0=(0.0, 1.0), t_span=(0.0, 1.0), rtol=0.0)
     with pytest.raises(TypeError, match="capsize_angle must be an angle in rad, a .port, starboard. pair, None or False, got str"):
         sr.simulate(model, y0=(0.0, 1.0), t_span=(0.0, 1.0), capsize_angle="x")
+
+
+# ------------------------------------------------------------------ Python checks what the command line checks
+def test_python_refuses_what_the_command_line_refuses(tmp_path):
+    import math
+
+    import numpy as np
+
+    import shiproll as sr
+    from shiproll.hull import Hull
+    from shiproll.hull.damping import ikeda
+    from shiproll.resonance import herm_sweep
+
+    box = Hull.box(20.0, 4.0, 3.0, draught=1.5, n=(8, 4, 3))
+    with pytest.raises(ValueError, match="kg must be positive, got -18.6"):
+        ikeda(box, 1.0, [0.1], kg=-18.6)
+    with pytest.warns(sr.ShiprollWarning, match="wave phase=60.0 rad looks like degrees"):
+        sr.WaveComponent(0.1, 1.0, 60.0)
+    with pytest.raises(ValueError, match="alpha0=-1e\\+300 is no effective wave-slope coefficient"):
+        sr.WaveExcitation([sr.WaveComponent(0.1, 1.0)], alpha0=-1e300)
+    with pytest.raises(TypeError, match="store must be the path of a Zarr store .* got int: 3"):
+        sr.basins.compute(sr.RollModel(1.0, zeta=0.1), sr.HarmonicMoment(0.1, 1.0), phi=(-1, 1, 4), dphi=(-1, 1, 4),
+                          periods=2, store=3)
+    for bad in (float("nan"), -1.0, 1.5):
+        with pytest.raises(ValueError, match="hysteresis_rtol must be a fraction between 0 and 1"):
+            herm_sweep(sr.RollModel(1.0, zeta=0.1), [0.9, 1.0], 0.01, hysteresis_rtol=bad)
+    csv = tmp_path / "r.csv"
+    t = np.arange(0.0, 10.0, 0.01)
+    csv.write_text("time,roll\n" + "\n".join(f"{a},{0.1 * math.sin(a)}" for a in t))
+    with pytest.raises(ValueError, match="resample=1e\\+09 s leaves fewer than 3 samples of the 9.99 s record"):
+        sr.io.read_record(csv, resample=1e9)
+    with pytest.raises(ValueError, match="sampling_rtol must be a positive fraction of the median interval, got nan"):
+        sr.io.read_record(csv, sampling_rtol=float("nan"))

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import LARGEST, bounded, finite_array, finite_float, nonnegative_float, positive_float
+from ._validation import LARGEST, bounded, finite_array, finite_float, nonnegative_float, positive_float, warn_if_degrees
 from .constants import G
 from .waves import TankSlope, WaveMoment, check_spectrum, draw_components
 
@@ -211,6 +211,7 @@ class WaveComponent:
         object.__setattr__(self, "amplitude", nonnegative_float("wave amplitude", self.amplitude))
         object.__setattr__(self, "omega", positive_float("wave omega", bounded("wave omega", self.omega, "rad/s")))
         object.__setattr__(self, "phase", finite_float("wave phase", self.phase))
+        warn_if_degrees("wave phase", self.phase)
 
     @classmethod
     def from_motor_speed(cls, motor_speed, amplitude, phase=0.0):
@@ -236,6 +237,10 @@ def _check_moment(moment):
         raise TypeError(f"moment must be a wave moment of shiproll.waves (TankSlope, TrueSlope, HullMoment) or None, "
                         f"got {type(moment).__name__}")
     return moment
+
+
+#: the largest |alpha0| taken: beyond it the moment is no wave's (and the integrator's steps vanish)
+ALPHA0_LIMIT = 100.0
 
 
 @dataclass(frozen=True)
@@ -283,6 +288,9 @@ class WaveExcitation(Excitation):
             raise TypeError("components must be a non-empty sequence of sr.WaveComponent")
         object.__setattr__(self, "components", comps)
         object.__setattr__(self, "alpha0", finite_float("alpha0", self.alpha0))
+        if abs(self.alpha0) > ALPHA0_LIMIT:
+            raise ValueError(f"alpha0={self.alpha0:g} is no effective wave-slope coefficient: it is of order 1 for a "
+                             f"hull (tank fits give 3-4); pass a value within +/-{ALPHA0_LIMIT:g}")
         if self.omega_n is not None:
             object.__setattr__(self, "omega_n", positive_float("omega_n", self.omega_n))
         object.__setattr__(self, "g", positive_float("g", self.g))

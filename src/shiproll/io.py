@@ -251,6 +251,9 @@ def read_record(
             if nan.any():
                 data[var] = np.where(nan, np.interp(t, t[~nan], v[~nan]), v)
 
+    if not (isinstance(sampling_rtol, (int, float)) and math.isfinite(sampling_rtol) and sampling_rtol > 0):
+        raise ValueError(f"sampling_rtol must be a positive fraction of the median interval, got {sampling_rtol!r}; "
+                         "pass e.g. sampling_rtol=0.01")
     step = float(np.median(dt))
     resampled = resample is not None and resample is not False
     if resample is None:
@@ -267,6 +270,9 @@ def read_record(
             step = float(resample)
             if not (math.isfinite(step) and step > 0):
                 raise ValueError(f"resample must be True, False, None or a positive interval in s, got {resample!r}")
+            if (t[-1] - t[0]) / step < 2.0:
+                raise ValueError(f"resample={step:g} s leaves fewer than 3 samples of the {t[-1] - t[0]:g} s record; "
+                                 "pass an interval in s well below the record's length (or True for its median)")
         n = int(math.floor((t[-1] - t[0]) / step * (1 + 1e-12))) + 1
         grid = t[0] + step * np.arange(n)
         data = {var: np.interp(grid, t, v) for var, v in data.items()}

@@ -235,9 +235,9 @@ def stern(s1, s2, s3, ratio, order=None, theoretical_order=None) -> SternResult:
     assumed = ""
     if theoretical_order is None:
         assumed = (f"; C = 1 because no theoretical order was given (p_th taken as {used:.4g}): U may be too small, "
-                   "give the formal order of the scheme (theoretical_order=, on the command line --order-th)")
+                   "give the formal order of the scheme (theoretical_order=)")
         warnings.warn(f"stern: no theoretical order given, so C = 1 and U = 1.1 |delta| = {U:.4g}; with the formal "
-                      "order of the scheme U can be several times larger: pass theoretical_order= (--order-th)",
+                      "order of the scheme U can be several times larger: pass theoretical_order=",
                       ShiprollWarning, stacklevel=2)
     return SternResult(**common, R=R, kind="monotonic", p=p, order=used, theoretical_order=p_th, delta=delta, C=C,
                        U=U, U_percent=_percent(U, s1), corrected=s1 - delta,

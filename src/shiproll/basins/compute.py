@@ -14,6 +14,7 @@ the tiles are cut, scheduled or resumed.
 from __future__ import annotations
 
 import json
+import os
 
 import numpy as np
 import xarray as xr
@@ -197,6 +198,9 @@ def compute(model, excitation=None, barrier=None, *, phi, dphi, periods=100, pha
     elif scheduler is not None:
         connect(scheduler)
     try:
+        if store is not None and not isinstance(store, (str, os.PathLike)):
+            raise TypeError(f"store must be the path of a Zarr store (str or pathlib.Path), got "
+                            f"{type(store).__name__}: {store!r}")
         if store is None:
             return _run(MemorySink(grid), model, barrier, systems, grid, o, seeds, vscale, phase, method,
                         client or scheduler, progress, callback, dask)

@@ -193,7 +193,7 @@ def verify(
         table.add_column(escape(col), justify="right")
     table.add_row(*(f"{v:.5g}" for v in res.row()))
     console.print(table)
-    console.print(escape(res.message.replace("(theoretical_order=, on the command line --order-th)", "(--order-th)")))
+    console.print(escape(res.message.replace("(theoretical_order=)", "(--order-th)")))
     out = {"kind": res.kind, "message": res.message, **{k: _num(v) for k, v in zip(
         ("S1", "S2", "S3", "R", "p", "delta", "U", "U_percent"), res.row())}, "C": _num(res.C)}
     if val is not None:

@@ -169,6 +169,10 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     0.01019 1/s^2
     """
     transfer = _transfer(wave_moment)
+    hysteresis_rtol = float(hysteresis_rtol)
+    if not (math.isfinite(hysteresis_rtol) and 0.0 < hysteresis_rtol < 1.0):
+        raise ValueError(f"hysteresis_rtol must be a fraction between 0 and 1 (the relative difference of the up and "
+                         f"down amplitudes that counts as two branches), got {hysteresis_rtol!r}; pass e.g. 0.01")
     if not isinstance(model, RollModel):
         raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
     w = _check_omegas(omegas)

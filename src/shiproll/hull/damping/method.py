@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..._validation import ShiprollWarning
+from ..._validation import ShiprollWarning, positive_float
 from . import simplified as _simp
 from .bilge_keel import as_bilge_keels, bilge_keel_damping
 from .eddy import IKEDA_1978, EddyVariant, eddy_damping, eddy_speed_factor
@@ -136,7 +136,8 @@ def ikeda(hull, omega, phi_a, *, kg, speed=0.0, bilge_keels=None, wave_damping=N
     phi = check_inputs(omega, phi_a, speed, sec.length, g)
     keels = as_bilge_keels(bilge_keels)
     d_max = float(sec.draught.max())
-    og = d_max - float(kg)  # depth of G below the waterline, positive downward
+    kg = positive_float("kg", kg)  # G above the keel
+    og = d_max - kg  # depth of G below the waterline, positive downward
     b_max = float(sec.beam.max())
     comps = {
         "friction": friction_damping(sec, omega, phi, og=og, speed=speed, rho=rho, nu=nu),
