@@ -62,3 +62,25 @@ def test_units_are_refused_for_a_section_table(table, tmp_path, command):
         assert (f"error: --units applies to mesh files only; a section table is read in metres, so drop --units "
                 f"{unit}") in words(res.output)
     assert not (tmp_path / "o").exists()
+
+
+def test_off_a_terminal_long_work_says_what_runs_in_plain_lines():
+    """A pipe or a log gets a line when the work starts and one with the time it took, and counted progress."""
+    import io
+
+    from rich.console import Console
+
+    from shiproll._progress import progress, status
+
+    out = io.StringIO()
+    log = Console(file=out, width=200)
+    assert not log.is_terminal
+    with status("balancing the hull in the waves ...", console=log):
+        pass
+    with progress("BEM", 3, console=log) as p:
+        for _ in range(3):
+            p.advance()
+    lines = out.getvalue().splitlines()
+    assert lines[0] == "balancing the hull in the waves ..."
+    assert lines[1].startswith("balancing the hull in the waves: done in ") and lines[1].endswith(" s")
+    assert lines[-1].startswith("BEM: 3/3 (") and "\x1b" not in out.getvalue()

@@ -108,7 +108,8 @@ def test_the_cycle_finder_finds_a_cycle():
 # command line; the package's own __init__ and its example data sit on top
 LAYERS = (("description", 0), ("engine", 1), ("analyses", 2), ("hull and parametric roll", 3),
           ("seaway and criteria", 4), ("plotting", 5), ("command line", 6), ("package", 7))
-SHARED = {"shiproll._validation", "shiproll._metadata", "shiproll.status", "shiproll._version", "shiproll.constants"}
+SHARED = {"shiproll._validation", "shiproll._metadata", "shiproll.status", "shiproll._version", "shiproll.constants",
+          "shiproll._progress"}
 
 
 def _layer(module: str) -> int:

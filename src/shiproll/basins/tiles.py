@@ -124,14 +124,16 @@ class MemorySink:
 
 
 def _progress(enabled, total, done):
+    """``(context, task)`` of the tiles' progress (a bar on a terminal, plain lines in a log), or None."""
     if not enabled:
         return None
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from .._progress import progress
 
-    bar = Progress(TextColumn("basin tiles"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-    bar.start()
-    task = bar.add_task("tiles", total=total, completed=done)
-    return bar, task
+    context = progress("basin tiles", total)
+    task = context.__enter__()
+    if done:
+        task.advance(done)
+    return context, task
 
 
 def run_tiles(spec, sink, *, scheduler=None, progress=False, callback=None, on_tile=None):
@@ -149,7 +151,7 @@ def run_tiles(spec, sink, *, scheduler=None, progress=False, callback=None, on_t
             on_tile(k, arrays)
         n_done += 1
         if bar:
-            bar[0].advance(bar[1])
+            bar[1].advance()
         if callback is not None:
             callback(n_done, total)
 
@@ -166,4 +168,4 @@ def run_tiles(spec, sink, *, scheduler=None, progress=False, callback=None, on_t
             run_on_cluster(spec, todo, scheduler, finished, compute_tile)
     finally:
         if bar:
-            bar[0].stop()
+            bar[0].__exit__(None, None, None)

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import typer
 
+from .._progress import status
 from ._common import RANGE_HELP, agg, console, parse_range, save_figure
 from ._common import fail as _fail
 
@@ -209,7 +210,7 @@ def bifurcation(
                 raise ValueError(f"--range-deg is for --parameter barrier, got --parameter {parameter}; use --range")
             values = np.radians(values)
         model, exc, barrier = _load(scenario)
-        with console.status(f"sweeping {parameter} over {n} values, up and down ..."):
+        with status(f"sweeping {parameter} over {n} values, up and down ...", console=console):
             ds = bs.bifurcation(model, exc, barrier, parameter=parameter, values=values, transient=transient,
                                 record=record)
     except (ScenarioError, ValueError, TypeError, OSError, RuntimeError) as exc_:

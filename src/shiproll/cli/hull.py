@@ -18,6 +18,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
+from .._progress import status
 from ._common import console
 from ._common import fail as _fail
 
@@ -113,7 +114,7 @@ def hull(
         h = load_hull(source, units=units, depth=depth, draught=draught, lpp=lpp, n_girth=n_girth)
         if draught is None and displacement is None and h.draught is None:
             raise ValueError("a mesh has no design draught: give --draught [m] or --displacement [kg]")
-        with console.status("building the roll model (BEM at the natural frequency) ..."):
+        with status("building the roll model (BEM at the natural frequency) ...", console=console):
             try:
                 r = roll_model(h, kg=kg, kxx=kxx, speed=speed, bilge_keels=bk, draught=draught,
                                displacement=displacement, rho=rho, damping=damping, refine=refine,

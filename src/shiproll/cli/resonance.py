@@ -17,6 +17,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
+from .._progress import status
 from ._common import RANGE_HELP, console, parse_range
 from ._common import fail as _fail
 from ._common import num as _num
@@ -77,7 +78,7 @@ def sweep(
                              "frequency" + ("; the hull's F4 is not used (--wave-amplitude uses it)"
                                             if sc.model.wave_moment is not None else "")))
         omegas = parse_omegas(omega)
-        with console.status(f"sweeping {len(omegas)} frequencies ({direction}) ..."):
+        with status(f"sweeping {len(omegas)} frequencies ({direction}) ...", console=console):
             ds = herm_sweep(model, omegas, levels if len(levels) > 1 else levels[0], direction=direction,
                             cycles=cycles, inertia=inertia, max_cycles=max_cycles, trace_omegas=trace_omega or None,
                             wave_moment=wave)

@@ -12,6 +12,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.markup import escape
 from rich.table import Table
 
+from .._progress import status
 from ._common import COMPILE_NOTE, console, engine_cached
 from ._common import fail as _fail
 
@@ -87,7 +88,7 @@ def simulate(
         if note:
             console.print(escape(note))
         label = f"simulating {escape(sc.name or scenario.name)} ..."
-        with console.status(label if engine_cached() else f"{COMPILE_NOTE}; {label}"):
+        with status(label if engine_cached() else f"{COMPILE_NOTE}; {label}", console=console):
             started = time.perf_counter()
             result = sc.run()
             elapsed = time.perf_counter() - started

@@ -12,6 +12,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
+from .._progress import status
 from ._common import RANGE_HELP, agg, console, fail, parse_range, save_figure
 
 _CLI_WORDS = (("pass area= in m^2", "pass --wind-area in m^2"), ("pass lever= in m", "pass --wind-lever in m"),
@@ -110,7 +111,7 @@ def seaway(
             wind = Wind(speed=wind_speed, area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient,
                         gusts=gusts, n_components=gust_components)
         case = DeadShip(model, sea, wind=wind, alpha0=alpha0, inertia=inertia)
-        with console.status(f"{realisations} realisations of {hours:g} h ..."):
+        with status(f"{realisations} realisations of {hours:g} h ...", console=console):
             ds = run(case, exposure=3600.0 * hours, realisations=realisations, seed=seed, angles=angles,
                      n_components=components)
         st = exceedance(ds, level=level)
@@ -144,7 +145,7 @@ def _impacts(case, barrier_deg, restitution, scatter, hours, realisations, seed,
     from ..seaway import impacts
 
     law = RandomRestitution(restitution, scatter) if scatter > 0 else restitution
-    with console.status(f"impacts: {realisations} realisations of {hours:g} h ..."):
+    with status(f"impacts: {realisations} realisations of {hours:g} h ...", console=console):
         return impacts(case, Barrier(math.radians(barrier_deg), law), exposure=3600.0 * hours,
                        realisations=realisations, seed=seed, n_components=components, level=level)
 
@@ -178,8 +179,8 @@ def _scatter(path, name, model, hours, realisations, seed, alpha0, inertia, angl
     from ..seaway import assess
 
     diagram = dataclasses.replace(read_scatter(path), spectrum=spectrum, gamma=gamma)
-    with console.status(f"{int((diagram.probability > 0).sum())} sea states x {realisations} realisations of "
-                        f"{hours:g} h ..."):
+    with status(f"{int((diagram.probability > 0).sum())} sea states x {realisations} realisations of "
+                f"{hours:g} h ...", console=console):
         ds = assess(model, diagram, exposure=3600.0 * hours, realisations=realisations, seed=seed, alpha0=alpha0,
                     inertia=inertia, angles=angles, n_components=components, level=level, store=store,
                     scheduler=scheduler)

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import typer
 
+from .._progress import status
 from ._common import console
 from ._common import fail as _fail
 from .hull import DEPTH, LPP, RHO, UNITS, load_hull
@@ -178,7 +179,7 @@ def sgisc(
                 and kxx is None:
             raise ValueError("level 2 needs the natural roll frequency: give --omega-n [rad/s] or --kxx [m]")
         if parametric:
-            with console.status("balancing the hull in the waves ..."):
+            with status("balancing the hull in the waves ...", console=console):
                 part = assess_parametric_roll(h, kg=kg, wave_height=wave_height, wave_length=wave_length,
                                               service_speed=speed, r_pr=r_pr, cases=table, r_pr0=r_pr0, r_pr1=r_pr1,
                                               zeta=zeta, standard=std,
@@ -217,7 +218,7 @@ def sgisc(
                               gusts=gusts, r_ds0=r_ds0,
                               failure_angle=None if failure_deg is None else math.radians(failure_deg),
                               n_components=components, gust_components=gust_components, rho=rho)
-            with console.status("dead-ship condition ..."):
+            with status("dead-ship condition ...", console=console):
                 part = assess_dead_ship(h, kg=kg, level1=level1, diagram=diagram, level2=level2,
                                         always_level2=always_level2, standard=std)
             result.results += part.results

@@ -211,19 +211,17 @@ def solve(b, omegas, headings, *, rho=1025.0, g=G, water_depth=math.inf, n_threa
         thread_kw = {}
     depth = dict(water_depth=water_depth) if math.isfinite(water_depth) else {}
     results = []
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+    from .._progress import progress as progress_of
 
-    with Progress(TextColumn(label + " {task.fields[omega]:>7.3f} rad/s"), BarColumn(), MofNCompleteColumn(),
-                  TimeRemainingColumn(), disable=not progress, transient=True) as bar:
-        task = bar.add_task("bem", total=len(omegas), omega=omegas[0])
+    with progress_of(label, len(omegas), enabled=progress, transient=True) as bar:
         for w in omegas:
-            bar.update(task, omega=w)
+            bar.describe(f"{label} {float(w):7.3f} rad/s")
             problems = [cpt.RadiationProblem(body=b, radiating_dof=d, omega=float(w), rho=rho, g=g, **depth)
                         for d in b.dofs]
             problems += [cpt.DiffractionProblem(body=b, wave_direction=float(h), omega=float(w), rho=rho, g=g, **depth)
                          for h in headings]
             results += solver.solve_all(problems, progress_bar=False, **thread_kw)
-            bar.advance(task)
+            bar.advance()
     raw = cpt.assemble_dataset(results)
     order = np.argsort(omegas)
     if not np.allclose(raw.omega.values, omegas[order]):
