@@ -103,11 +103,12 @@ def test_a_cold_engine_is_announced(tmp_path, monkeypatch):
     assert _cli_util.engine_cached() in (True, False)
     monkeypatch.setattr(cli, "engine_cached", lambda: False)
     tank = Path(sr.__file__).parent / "examples" / "tank_no_barrier.toml"
-    shown = []
-    monkeypatch.setattr(cli.console, "status", lambda text, **kw: (shown.append(text), _Null())[1])
     result = runner.invoke(app, ["simulate", str(tank), "--t-end", "5", "-o", str(tmp_path / "o")])
     assert result.exit_code == 0, result.output
-    assert shown and shown[0].startswith("first run: compiling the simulation engine with numba")
+    # off a terminal the status is a plain line, then one with the time it took
+    note = [ln for ln in result.output.splitlines() if ln.startswith("first run: compiling the simulation engine")]
+    assert len(note) == 1 and note[0].endswith("...")
+    assert ": done in " in result.output
 
 
 class _Null:

@@ -11,7 +11,17 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 
-console = Console()
+#: off a terminal (a pipe, a log, a batch job) tables are not wrapped at rich's 80 columns: they take the width
+#: they need, up to this many
+LOG_WIDTH = 240
+
+
+def _console() -> Console:
+    probe = Console()
+    return probe if probe.is_terminal else Console(width=LOG_WIDTH)
+
+
+console = _console()
 
 
 def fail(message: str) -> None:
