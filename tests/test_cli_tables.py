@@ -107,7 +107,7 @@ def test_a_cold_engine_is_announced(tmp_path, monkeypatch):
     assert result.exit_code == 0, result.output
     # off a terminal the status is a plain line, then one with the time it took
     note = [ln for ln in result.output.splitlines() if ln.startswith("first run: compiling the simulation engine")]
-    assert len(note) == 1 and note[0].endswith("...")
+    assert len(note) == 2 and note[0].endswith("...") and ": done in " in note[1]
     assert ": done in " in result.output
 
 
