@@ -34,7 +34,7 @@ def kvlcc2(scale=1.0, **kw):
     from shiproll.hull import Hull
     from shiproll.hull.sections import read_sections
 
-    return Hull.from_sections(read_sections(TABLE, length=320.0).scaled(1.0 / scale), depth=30.0 / scale, **kw)
+    return Hull.from_sections(read_sections(TABLE, lpp=320.0).scaled(1.0 / scale), depth=30.0 / scale, **kw)
 
 
 def girth_rows(girths=(12, 24, 48), scale=68.0, cache_dir=None):

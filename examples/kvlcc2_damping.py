@@ -60,7 +60,7 @@ I5 = 8
 
 def model_sections() -> Sections:
     """The table's 21 stations at model scale, bilge radii included (what ``model_hull(...).sections`` holds)."""
-    return read_sections(SECTIONS, length=LPP).scaled(1.0 / SCALE)
+    return read_sections(SECTIONS, lpp=LPP).scaled(1.0 / SCALE)
 
 
 def record_path(folder: Path, run: str) -> Path:

@@ -39,7 +39,7 @@ KG, KXX, DEPTH, GM_README, VOLUME_README = 18.6, 23.2, 30.0, 5.73, 312653.0
 def model_hull(n_girth=12):
     """The model hull (1:68) from the table's 21 stations, bilge radii included; Ikeda's damping is computed on
     these stations whatever ``n_girth`` (the panels of the BEM)."""
-    table = read_sections(TABLE, length=320.0).scaled(1.0 / LAMBDA)
+    table = read_sections(TABLE, lpp=320.0).scaled(1.0 / LAMBDA)
     return Hull.from_sections(table, depth=DEPTH / LAMBDA, n_girth=n_girth, name="KVLCC2 model 1:68")
 
 

@@ -51,7 +51,7 @@ WIND = 30.0  # assumed mean beam wind [m/s] in every sea state
 
 def ship():
     """KVLCC2 at full scale from the table's 21 stations, bilge radii included."""
-    return Hull.from_sections(read_sections(TABLE, length=L), depth=DEPTH, name="KVLCC2")
+    return Hull.from_sections(read_sections(TABLE, lpp=L), depth=DEPTH, name="KVLCC2")
 
 
 def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):

@@ -84,3 +84,15 @@ def test_off_a_terminal_long_work_says_what_runs_in_plain_lines():
     assert lines[0] == "balancing the hull in the waves ..."
     assert lines[1].startswith("balancing the hull in the waves: done in ") and lines[1].endswith(" s")
     assert lines[-1].startswith("BEM: 3/3 (") and "\x1b" not in out.getvalue()
+
+
+def test_bilge_keels_take_the_pythons_order(tmp_path):
+    """--bilge-keels BREADTH,LENGTH as sr.hull.BilgeKeels(breadth, length); the other order is refused."""
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+
+    res = CliRunner().invoke(app, ["hull", "tests/data/kvlcc2-hull/sections.csv", "--kg", "18.6", "--kxx", "23.2",
+                                   "--depth", "30", "--bilge-keels", "40,0.4", "-o", str(tmp_path / "o")])
+    text = " ".join(res.output.split())
+    assert res.exit_code == 2 and "the order is BREADTH,LENGTH (as sr.hull.BilgeKeels(breadth, length)): give 0.4,40" in text

@@ -24,7 +24,7 @@ def test_the_hull_and_the_damping_share_one_station_type_and_one_reader():
     assert isinstance(hull.sections, Sections)
     s = hull.sections
     again = read_sections({"x": s.x, "beam": s.beam, "draught": s.draught, "area": s.area,
-                           "bilge_radius": s.bilge_radius}, length=hull.length)
+                           "bilge_radius": s.bilge_radius}, lpp=hull.length)
     a = damping.ikeda(hull, 2.0, 0.1, kg=2.5, wave_damping=0.0).total.values
     b = damping.ikeda(again, 2.0, 0.1, kg=2.5, wave_damping=0.0).total.values
     assert a == pytest.approx(b, rel=1e-12)
@@ -62,3 +62,12 @@ def test_stations_cut_from_a_mesh_may_miss_the_waterline_but_not_for_ikeda():
         Sections(x=[0.0, 1.0], beam=[np.nan, 2.0], draught=[1.0, 1.0], area=[1.8, 1.8])
     with pytest.raises(ValueError, match="must be finite and > 0"):
         damping.ikeda(cut, 2.0, 0.1, kg=0.5, wave_damping=0.0)
+
+
+def test_one_name_for_lpp_and_the_old_one_warns():
+    table = {"x": [0, 10], "beam": [4, 4], "draught": [2, 2], "area": [7.2, 7.2]}
+    assert read_sections(table, lpp=9.0).length == 9.0
+    with pytest.warns(DeprecationWarning, match=r"read_sections\(length=\) is now read_sections\(lpp=\)"):
+        assert read_sections(table, length=9.0).length == 9.0
+    with pytest.raises(TypeError, match="give lpp= only"):
+        read_sections(table, lpp=9.0, length=9.0)

@@ -115,7 +115,7 @@ def test_hull_from_the_kvlcc2_table_has_the_table_volume_and_gm_at_any_panel_cou
 
 
 def model_sections():
-    return read_sections(TABLE, length=LPP).scaled(1.0 / SCALE)
+    return read_sections(TABLE, lpp=LPP).scaled(1.0 / SCALE)
 
 
 @pytest.mark.parametrize("knots", [0.0, 15.5])

@@ -303,12 +303,12 @@ def test_hull_object_dict_and_csv_give_the_same_damping(tmp_path):
     ref = ikeda(s, 3.0, 0.1, kg=0.8, wave_damping=0.0).total.values
     pd = pytest.importorskip("pandas")
     frame = pd.DataFrame({"x": s.x, "beam": s.beam, "draught": s.draught, "area": s.area, "length": 10.0})
-    for h in (hull, table, read_sections(csv, length=10.0), str(with_length), frame):
+    for h in (hull, table, read_sections(csv, lpp=10.0), str(with_length), frame):
         assert ikeda(h, 3.0, 0.1, kg=0.8, wave_damping=0.0).total.values == pytest.approx(ref, rel=1e-12)
 
 
 def test_kvlcc2_table_reader_halves_the_published_bilge_radius():
-    s = read_sections(DATA / "kvlcc2-hull" / "sections.csv", length=320.0)
+    s = read_sections(DATA / "kvlcc2-hull" / "sections.csv", lpp=320.0)
     mid = np.argmin(abs(s.x - 160.0))
     assert s.bilge_radius[mid] == pytest.approx(3.393260206950872 / math.sqrt(2), rel=1e-12)
     assert s.volume == pytest.approx(312653.0, rel=0.005)

@@ -248,7 +248,7 @@ def test_split_and_sharpness_figures_of_the_readme(results):
     assert pred["15.5 kn"]["plain"].attrs["wave_speed_factor"] == pytest.approx(4.73, abs=0.01)
     assert float(pred["0 kn"]["kawahara_wave"].wave[0]) == pytest.approx(2.54, abs=0.01)
     assert float(pred["15.5 kn"]["kawahara_wave"].wave[0]) == pytest.approx(12.03, abs=0.01)
-    s = read_sections(ex.SECTIONS, length=320.0)
+    s = read_sections(ex.SECTIONS, lpp=320.0)
     sigma, rd = s.area_coefficient[10], bilge_radius(s)[10] / s.draught[10]
     assert sigma == pytest.approx(0.998, abs=5e-4) and rd == pytest.approx(0.115, abs=5e-4)
     assert IKEDA_1978.f3(sigma, rd) == pytest.approx(3.00, abs=0.01)

@@ -69,7 +69,8 @@ def hull(
     kg: float = KG,
     kxx: float = typer.Option(..., "--kxx", help="dry roll radius of gyration [m]"),
     speed: float = typer.Option(0.0, "--speed", help="forward speed [m/s]"),
-    bilge_keels: str = typer.Option(None, "--bilge-keels", help="LENGTH,BREADTH of each bilge keel [m]"),
+    bilge_keels: str = typer.Option(None, "--bilge-keels", help="BREADTH,LENGTH of each bilge keel [m], in the order of "
+                                    "sr.hull.BilgeKeels(breadth, length)"),
     draught: float = typer.Option(None, "--draught", help="draught [m] (default: the table's, or give --displacement)"),
     displacement: float = typer.Option(None, "--displacement", help="displacement mass [kg]"),
     depth: float = DEPTH,
@@ -109,8 +110,12 @@ def hull(
         if bilge_keels:
             parts = [float(x) for x in bilge_keels.split(",")]
             if len(parts) != 2:
-                raise ValueError(f"--bilge-keels {bilge_keels!r} needs LENGTH,BREADTH in metres, e.g. 40,0.4")
-            bk = {"length": parts[0], "breadth": parts[1]}
+                raise ValueError(f"--bilge-keels {bilge_keels!r} needs BREADTH,LENGTH in metres, e.g. 0.4,40")
+            if parts[0] >= parts[1]:
+                raise ValueError(f"--bilge-keels {bilge_keels}: a keel {parts[0]:g} m broad and {parts[1]:g} m long? "
+                                 f"the order is BREADTH,LENGTH (as sr.hull.BilgeKeels(breadth, length)): give "
+                                 f"{parts[1]:g},{parts[0]:g}")
+            bk = {"breadth": parts[0], "length": parts[1]}
         h = load_hull(source, units=units, depth=depth, draught=draught, lpp=lpp, n_girth=n_girth)
         if draught is None and displacement is None and h.draught is None:
             raise ValueError("a mesh has no design draught: give --draught [m] or --displacement [kg]")

@@ -536,14 +536,17 @@ def read_table(table, *, within_box=True) -> dict:
     return out
 
 
-def read_sections(table, *, length=None) -> Sections:
+def read_sections(table, *, lpp=None, length=None) -> Sections:
     """Read a section table (see :func:`read_table` for the layouts) as :class:`Sections`.
 
     Parameters
     ----------
     table : str or Path (a CSV), dict, DataFrame, Dataset or object with the fields
+    lpp : float, optional
+        Length between perpendiculars [m] (the name :meth:`~shiproll.hull.Hull.from_sections` and ``--lpp``
+        use); default the ``length`` column, else the span of the stations.
     length : float, optional
-        Lpp [m]; default the ``length`` column, else the span of the stations.
+        The old name of ``lpp``, deprecated (it warns).
 
     Examples
     --------
@@ -551,9 +554,17 @@ def read_sections(table, *, length=None) -> Sections:
     >>> s.length, round(s.volume, 6)
     (10.0, 72.0)
     """
+    if length is not None:
+        import warnings
+
+        if lpp is not None:
+            raise TypeError("give lpp= only (length= is its old name)")
+        warnings.warn("read_sections(length=) is now read_sections(lpp=), the name Hull.from_sections and --lpp use",
+                      DeprecationWarning, stacklevel=2)
+        lpp = length
     st = read_table(table, within_box=False)
     return Sections(x=st["x"], beam=st["beam"], draught=st["draught"], area=st["area"],
-                    bilge_radius=st["bilge_radius"], length=st.get("length") if length is None else length)
+                    bilge_radius=st["bilge_radius"], length=st.get("length") if lpp is None else lpp)
 
 
 # ---------------------------------------------------------------------------------- lofting

@@ -83,7 +83,7 @@ def as_sections(hull) -> Sections:
         if isinstance(sec, Sections):
             sec = sec if length is None else replace(sec, length=length, form=())
         else:
-            sec = read_sections(sec, length=length)
+            sec = read_sections(sec, lpp=length)
     else:
         try:
             sec = read_sections(hull)
