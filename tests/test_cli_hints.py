@@ -96,3 +96,14 @@ def test_bilge_keels_take_the_pythons_order(tmp_path):
                                    "--depth", "30", "--bilge-keels", "40,0.4", "-o", str(tmp_path / "o")])
     text = " ".join(res.output.split())
     assert res.exit_code == 2 and "the order is BREADTH,LENGTH (as sr.hull.BilgeKeels(breadth, length)): give 0.4,40" in text
+
+
+def test_angles_are_said_in_degrees_beside_radians():
+    """The capsize message and identify's table give each angle in degrees as well (the notes speak degrees)."""
+    import math
+
+    import shiproll as sr
+
+    r = sr.simulate(sr.RollModel.from_capsize_angle(1.0, 0.5), sr.HarmonicMoment(2.0, 1.0), y0=(0.1, 0.0),
+                    t_span=(0.0, 20.0))
+    assert r.capsized and f"0.5 rad = {math.degrees(0.5):.4g} deg" in r.message

@@ -94,7 +94,7 @@ class SimulationResult:
 
     @property
     def message(self) -> str:
-        cap = ", ".join(f"{c:.4g} rad" for c in self.capsize_limits if math.isfinite(c)) or "none"
+        cap = ", ".join(f"{c:.4g} rad = {math.degrees(c):.4g} deg" for c in self.capsize_limits if math.isfinite(c)) or "none"
         budget = int(self.counters[3])
         return _MESSAGES[self.status].format(t=self.t_end, cap=cap, budget=budget)
 

@@ -32,13 +32,15 @@ def _split(text: str) -> tuple:
 
 def _print_fit(fit, title: str) -> None:
     tab = Table(title=escape(title))
-    for col in ("parameter", "value", "std. error", "rel. error", "units"):
+    for col in ("parameter", "value", "std. error", "rel. error", "units", "in degrees"):
         tab.add_column(col, justify="left" if col in ("parameter", "units") else "right")
     for name, value in fit.params.items():
         err = fit.stderr.get(name, 0.0)
         varied = name in fit.var_names or name in fit.derived
         rel = f"{100 * abs(err / value):.2f} %" if varied and value and math.isfinite(err) else "-"
-        tab.add_row(name, f"{value:.6g}", f"{err:.3g}" if varied else "fixed", rel, escape(fit.units.get(name, "")))
+        unit = fit.units.get(name, "")
+        deg = f"{math.degrees(value):.4g} deg" if unit == "rad" else ""  # angles as the notes give them
+        tab.add_row(name, f"{value:.6g}", f"{err:.3g}" if varied else "fixed", rel, escape(unit), deg)
     console.print(tab)
     console.print(escape(f"{fit.message}; reduced chi-square {fit.redchi:.4g} over {fit.ndata} points"))
     for note in getattr(fit, "notes", ()):
