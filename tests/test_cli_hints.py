@@ -107,3 +107,16 @@ def test_angles_are_said_in_degrees_beside_radians():
     r = sr.simulate(sr.RollModel.from_capsize_angle(1.0, 0.5), sr.HarmonicMoment(2.0, 1.0), y0=(0.1, 0.0),
                     t_span=(0.0, 20.0))
     assert r.capsized and f"0.5 rad = {math.degrees(0.5):.4g} deg" in r.message
+
+
+def test_identify_gives_the_release_angle_in_degrees_too(tmp_path):
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+
+    res = CliRunner().invoke(app, ["identify", "decay", "tests/data/kvlcc2/model_test_21337_roll_24-44s.csv",
+                                   "--angle-column", "phi", "-o", str(tmp_path / "d")])
+    assert res.exit_code == 0, res.output
+    row = [ln for ln in res.output.splitlines() if "release_angle" in ln][0]
+    value = float(row.split("│")[2])
+    assert f"{__import__('math').degrees(value):.4g} deg" in row
