@@ -78,6 +78,126 @@ def still_growing(run, periods, window=20) -> bool:
     return bool(x[second].max() > 1.01 * x[first].max())
 
 
+def _balanced_waves(hull, cases, heels, nc, *, draught, kg, rho):
+    """Each case's GZ table in the wave and its linear swing ``(GM_m, h, harmonic)`` (None where the mean GM in
+    the wave is not positive); the calm-water GM and draught."""
+    waves = []
+    gmc = T = None
+    for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
+        xc = crest_positions(hull, float(lam), nc)
+        wave = gz_in_waves(hull, wave_length=float(lam), wave_height=float(H), crest_positions=xc,
+                           heel_angles=heels, draught=draught, kg=kg, rho=rho)
+        if gmc is None:
+            gmc, T = float(wave["gm"]), float(wave.attrs["draught"])
+            if gmc <= 0:
+                raise ValueError(f"the calm-water GM is {gmc:.4g} m, not positive; lower kg")
+        if not np.all(np.isfinite(wave["gz_wave"].values)):
+            raise ValueError(f"wave case {i} (lambda = {lam:g} m, H = {H:g} m): the hull could not be balanced at "
+                             "some crest position and heel; lower max_heel or check the hull's depth")
+        try:  # the linearised roll of the case, as check 1 reads it: mean GM, its swing and harmonic
+            swing = gm_modulation(wave["gm_wave"].values, xc, float(lam))
+        except ValueError:  # the mean GM in the wave is not positive: unstable upright everywhere
+            swing = None
+        waves.append((xc, wave, swing))
+    return waves, gmc, T
+
+
+def _check2_speeds(cases, waves, w0, gmc, Vs, ns):
+    """Evenly spaced speeds and those of the principal tongues of each case, sorted [m/s]."""
+    speeds = set(np.linspace(0.0, Vs, ns).tolist())
+    for lam, (_, _, swing) in zip(cases.wave_length, waves):
+        w_m = w0 if swing is None else w0 * math.sqrt(swing[0] / gmc)
+        for target in (2.0 * w_m, w_m):  # the principal tongue of a GM swinging once and twice per encounter
+            speeds.update(tongue_speeds(wave_frequency(float(lam), G), target, Vs, G))
+    return np.array(sorted(speeds))
+
+
+def _run_case(balanced, lam, model_at, U, mu, w0, gmc, phi0, n_per, top):
+    """One wave case over speeds and headings: steady amplitude, capsize, still growing, Floquet stability of the
+    upright and the encounter frequency, each of shape ``(speeds, headings)``."""
+    xc, wave, swing = balanced
+    shape = (U.size, mu.size)
+    amp, stable, we_all = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
+    cap, grow = np.zeros(shape, np.int64), np.zeros(shape, np.int64)
+    omega = wave_frequency(lam, G)
+    if swing is not None:
+        gm_m, h, harmonic = swing
+        w_m = w0 * math.sqrt(gm_m / gmc)
+    for a, u in enumerate(U):
+        mdl = model_at(u)
+        for b, m in enumerate(mu):
+            we, fwd = encounter(omega, float(u), float(m))
+            we_all[a, b] = we
+            if we * 1.0 / w0 < MIN_RATIO:  # the ship nearly rides with the wave
+                continue
+            run = simulate_parametric(mdl, wave, we, crests_forward=fwd, y0=(phi0, 0.0), periods=n_per,
+                                      crest0=float(xc[0]))
+            cap[a, b] = int(run.capsized)
+            amp[a, b] = top if run.capsized else float(run.roll_amplitude)
+            if swing is None:  # does the upright grow at all at this point?
+                stable[a, b] = 0.0
+            else:
+                stable[a, b] = float(floquet_points(harmonic * we / w_m, h, mdl.zeta)[1])
+            grow[a, b] = int(not run.capsized and stable[a, b] == 0.0 and still_growing(run, n_per))
+    return amp, cap, grow, stable, we_all
+
+
+def _case_line(i, cases, worst, amp, cap, U, mu, c_i):
+    """The report's line of one case: its largest steady roll and where."""
+    at = np.unravel_index(int(np.nanargmax(np.where(np.isfinite(amp), amp, -1.0))), amp.shape)
+    where = (f"at {U[at[0]] / KNOT:.2f} kn, {'head' if mu[at[1]] > 1 else 'following'} seas"
+             + (" (capsized: left the table)" if cap[at] else ""))
+    return (f"case {i}", f"lambda {cases.wave_length[i]:.2f} m, H {cases.wave_height[i]:.3f} m, W {cases.weight[i]:.6g}: "
+                         f"largest steady roll {math.degrees(worst):.2f} deg {where}"
+                         + ("" if c_i is None else f", C_i = {c_i}"))
+
+
+def _check2_verdict(cases, c, limit, rpr1, open_cases):
+    """``(C2, outcome, verdict, missing)`` of check 2."""
+    if limit is None:
+        return math.nan, UNDETERMINED, "no roll limit was supplied", ["check2_roll_limit"]
+    c2 = float(np.sum(cases.weight * c))
+    outcome, verdict, missing = against_standard("C2", c2, rpr1, "R_PR1")
+    missing = ["r_pr1"] if missing else []
+    if open_cases and outcome != "vulnerable":
+        outcome, verdict = UNDETERMINED, (f"C2 = {c2:.6g} counts only the settled cases; the roll of case(s) "
+                                          f"{', '.join(map(str, open_cases))} still grows: run longer (periods=)")
+    return c2, outcome, verdict, missing
+
+
+def _check2_dataset(cases, U, mu, grid, scalars, model_at):
+    """The dataset of check 2 with units on every variable."""
+    import xarray as xr
+
+    nan = math.nan
+    wc = ("wave_case",)
+    grid3 = wc + ("ship_speed", "wave_heading")
+    limit, rpr1 = scalars["limit"], scalars["rpr1"]
+    data = {"wave_length": (wc, cases.wave_length, attrs("wave_length")),
+            "wave_height": (wc, cases.wave_height, attrs("wave_height")),
+            "case_weight": (wc, cases.weight, attrs("case_weight")),
+            "max_roll_amplitude": (wc, grid["worst"], attrs("max_roll_amplitude")),
+            "case_index": (wc, grid["c"], attrs("case_index")),
+            "encounter_omega": (grid3, grid["we"], attrs("encounter_omega")),
+            "roll_amplitude": (grid3, grid["amp"], attrs("roll_amplitude")),
+            "capsized": (grid3, grid["cap"], attrs("capsized")),
+            "still_growing": (grid3, grid["grow"], attrs("still_growing")),
+            "stable": (grid3, grid["stable"], attrs("stable")),
+            "c2": ((), scalars["c2"], attrs("c2")),
+            "roll_limit": ((), nan if limit is None else limit, attrs("roll_limit")),
+            "r_pr1": ((), nan if rpr1 is None else rpr1, attrs("r_pr1")),
+            "gm": ((), scalars["gm"], attrs("gm")), "natural_omega": ((), scalars["w0"], attrs("natural_omega")),
+            "damping_ratio": ((), float(model_at(scalars["Vs"]).zeta), attrs("damping_ratio")),
+            "damping_ratio_at_speed": (("ship_speed",), np.array([model_at(u).zeta for u in U]),
+                                       attrs("damping_ratio_at_speed")),
+            "quadratic_damping_at_speed": (("ship_speed",), np.array([model_at(u).quadratic_damping for u in U]),
+                                           attrs("quadratic_damping_at_speed")),
+            "service_speed": ((), scalars["Vs"], attrs("service_speed"))}
+    return xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(len(cases)), attrs("wave_case")),
+                                    "ship_speed": ("ship_speed", U, attrs("ship_speed")),
+                                    "wave_heading": ("wave_heading", mu, attrs("wave_heading"))})
+
+
 def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limit=None, r_pr1=None,
                              draught=None, max_heel=math.radians(50.0), n_heels=11, n_crests=16, n_speeds=5,
                              initial_heel=math.radians(1.0), periods=1000, rho=1025.0):
@@ -139,8 +259,6 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     >>> res.outcome
     'not vulnerable'
     """
-    import xarray as xr
-
     WaveCases.check(cases)
     kg = finite_float("kg", kg)
     Vs = nonnegative_float("service_speed", service_speed)
@@ -165,72 +283,15 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
         return model.at_speed(float(u)).model if by_speed else model
 
     k = len(cases)
-    heels = np.linspace(0.0, top, nh)
-    waves = []
-    gmc = T = None
-    for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
-        xc = crest_positions(hull, float(lam), nc)
-        wave = gz_in_waves(hull, wave_length=float(lam), wave_height=float(H), crest_positions=xc,
-                           heel_angles=heels, draught=draught, kg=kg, rho=rho)
-        if gmc is None:
-            gmc, T = float(wave["gm"]), float(wave.attrs["draught"])
-            if gmc <= 0:
-                raise ValueError(f"the calm-water GM is {gmc:.4g} m, not positive; lower kg")
-        if not np.all(np.isfinite(wave["gz_wave"].values)):
-            raise ValueError(f"wave case {i} (lambda = {lam:g} m, H = {H:g} m): the hull could not be balanced at "
-                             "some crest position and heel; lower max_heel or check the hull's depth")
-        try:  # the linearised roll of the case, as check 1 reads it: mean GM, its swing and harmonic
-            swing = gm_modulation(wave["gm_wave"].values, xc, float(lam))
-        except ValueError:  # the mean GM in the wave is not positive: unstable upright everywhere
-            swing = None
-        waves.append((xc, wave, swing))
-    grid = np.linspace(0.0, Vs, ns)
-    speeds = set(grid.tolist())
-    for lam, (_, _, swing) in zip(cases.wave_length, waves):
-        w_m = w0 if swing is None else w0 * math.sqrt(swing[0] / gmc)
-        for target in (2.0 * w_m, w_m):  # the principal tongue of a GM swinging once and twice per encounter
-            speeds.update(tongue_speeds(wave_frequency(float(lam), G), target, Vs, G))
-    U = np.array(sorted(speeds))
+    waves, gmc, T = _balanced_waves(hull, cases, np.linspace(0.0, top, nh), nc, draught=draught, kg=kg, rho=rho)
+    U = _check2_speeds(cases, waves, w0, gmc, Vs, ns)
     mu = np.array(HEADINGS)
-    amp = np.full((k, U.size, mu.size), np.nan)
-    cap = np.zeros((k, U.size, mu.size), np.int64)
-    grow = np.zeros((k, U.size, mu.size), np.int64)
-    stable = np.full((k, U.size, mu.size), np.nan)
-    we_all = np.full((k, U.size, mu.size), np.nan)
-    worst = np.full(k, np.nan)
-    c = np.zeros(k, np.int64)
-    lines = []
-    for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
-        xc, wave, swing = waves[i]
-        omega = wave_frequency(float(lam), G)
-        if swing is not None:
-            gm_m, h, harmonic = swing
-            w_m = w0 * math.sqrt(gm_m / gmc)
-        for a, u in enumerate(U):
-            mdl = model_at(u)
-            for b, m in enumerate(mu):
-                we, fwd = encounter(omega, float(u), float(m))
-                we_all[i, a, b] = we
-                if we * 1.0 / w0 < MIN_RATIO:  # the ship nearly rides with the wave
-                    continue
-                run = simulate_parametric(mdl, wave, we, crests_forward=fwd, y0=(phi0, 0.0), periods=n_per,
-                                          crest0=float(xc[0]))
-                cap[i, a, b] = int(run.capsized)
-                amp[i, a, b] = top if run.capsized else float(run.roll_amplitude)
-                if swing is None:  # does the upright grow at all at this point?
-                    stable[i, a, b] = 0.0
-                else:
-                    stable[i, a, b] = float(floquet_points(harmonic * we / w_m, h, mdl.zeta)[1])
-                grow[i, a, b] = int(not run.capsized and stable[i, a, b] == 0.0 and still_growing(run, n_per))
-        worst[i] = float(np.nanmax(amp[i])) if np.isfinite(amp[i]).any() else 0.0
-        if limit is not None:
-            c[i] = int(worst[i] > limit)
-        at = np.unravel_index(int(np.nanargmax(np.where(np.isfinite(amp[i]), amp[i], -1.0))), amp[i].shape)
-        where = (f"at {U[at[0]] / KNOT:.2f} kn, {'head' if mu[at[1]] > 1 else 'following'} seas"
-                 + (" (capsized: left the table)" if cap[i][at] else ""))
-        lines.append((f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: largest steady roll "
-                                   f"{math.degrees(worst[i]):.2f} deg {where}"
-                                   + ("" if limit is None else f", C_i = {c[i]}")))
+    runs = [_run_case(waves[i], float(lam), model_at, U, mu, w0, gmc, phi0, n_per, top)
+            for i, lam in enumerate(cases.wave_length)]
+    amp, cap, grow, stable, we_all = (np.array([r[j] for r in runs]) for j in range(5))
+    worst = np.array([float(np.nanmax(a)) if np.isfinite(a).any() else 0.0 for a in amp])
+    c = (worst > limit).astype(np.int64) if limit is not None else np.zeros(k, np.int64)
+    lines = [_case_line(i, cases, worst[i], amp[i], cap[i], U, mu, None if limit is None else c[i]) for i in range(k)]
     open_cases = [i for i in range(k) if c[i] == 0 and np.any(grow[i] & (np.nan_to_num(amp[i]) <= (limit or top)))]
     if open_cases:
         j = open_cases[0]
@@ -238,19 +299,7 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
         lines.append(("still growing", f"case(s) {', '.join(map(str, open_cases))}: the roll still grows over the last "
                                        f"10 of {n_per} encounter periods (case {j} at {U[at[0]] / KNOT:.2f} kn, "
                                        f"{'head' if mu[at[1]] > 1 else 'following'} seas); its C_i is open"))
-    nf = [not_found("check2_rule")]
-    missing = []
-    if limit is None:
-        c2 = math.nan
-        missing.append("check2_roll_limit")
-        outcome, verdict = UNDETERMINED, "no roll limit was supplied"
-    else:
-        c2 = float(np.sum(cases.weight * c))
-        outcome, verdict, missing = against_standard("C2", c2, rpr1, "R_PR1")
-        missing = ["r_pr1"] if missing else []
-        if open_cases and outcome != "vulnerable":
-            outcome, verdict = UNDETERMINED, (f"C2 = {c2:.6g} counts only the settled cases; the roll of case(s) "
-                                              f"{', '.join(map(str, open_cases))} still grows: run longer (periods=)")
+    c2, outcome, verdict, missing = _check2_verdict(cases, c, limit, rpr1, open_cases)
     steps = [("wave cases", f"{k} ({cases.source})"), ("calm-water draught", f"{T:.3f} m"),
              ("KG", f"{kg:.3f} m"), ("GM_C (calm water)", f"{gmc:.4f} m"),
              ("omega_n (calm water)", f"{w0:.4f} rad/s"),
@@ -264,32 +313,9 @@ def parametric_level2_check2(hull, *, kg, model, cases, service_speed, roll_limi
     steps += [("roll limit", "not given" if limit is None else f"{math.degrees(limit):.2f} deg (given)"),
               ("C2 = sum W_i C_i", "undetermined" if limit is None else f"{c2:.6g}"),
               ("R_PR1", "not given" if rpr1 is None else f"{rpr1:g} (given)")]
-    nan = math.nan
-    wc = ("wave_case",)
-    grid3 = wc + ("ship_speed", "wave_heading")
-    data = {"wave_length": (wc, cases.wave_length, attrs("wave_length")),
-            "wave_height": (wc, cases.wave_height, attrs("wave_height")),
-            "case_weight": (wc, cases.weight, attrs("case_weight")),
-            "max_roll_amplitude": (wc, worst, attrs("max_roll_amplitude")),
-            "case_index": (wc, c, attrs("case_index")),
-            "encounter_omega": (grid3, we_all, attrs("encounter_omega")),
-            "roll_amplitude": (grid3, amp, attrs("roll_amplitude")),
-            "capsized": (grid3, cap, attrs("capsized")),
-            "still_growing": (grid3, grow, attrs("still_growing")),
-            "stable": (grid3, stable, attrs("stable")),
-            "c2": ((), c2, attrs("c2")),
-            "roll_limit": ((), nan if limit is None else limit, attrs("roll_limit")),
-            "r_pr1": ((), nan if rpr1 is None else rpr1, attrs("r_pr1")),
-            "gm": ((), gmc, attrs("gm")), "natural_omega": ((), w0, attrs("natural_omega")),
-            "damping_ratio": ((), float(model_at(Vs).zeta), attrs("damping_ratio")),
-            "damping_ratio_at_speed": (("ship_speed",), np.array([model_at(u).zeta for u in U]),
-                                       attrs("damping_ratio_at_speed")),
-            "quadratic_damping_at_speed": (("ship_speed",), np.array([model_at(u).quadratic_damping for u in U]),
-                                           attrs("quadratic_damping_at_speed")),
-            "service_speed": ((), Vs, attrs("service_speed"))}
-    ds = xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(k), attrs("wave_case")),
-                                  "ship_speed": ("ship_speed", U, attrs("ship_speed")),
-                                  "wave_heading": ("wave_heading", mu, attrs("wave_heading"))})
+    ds = _check2_dataset(cases, U, mu, dict(worst=worst, c=c, we=we_all, amp=amp, cap=cap, grow=grow, stable=stable),
+                         dict(c2=c2, limit=limit, rpr1=rpr1, gm=gmc, w0=w0, Vs=Vs), model_at)
     ds.attrs.update(criterion="parametric roll, level 2 check 2", outcome=outcome, kg=kg, draught=T,
                     hull=str(hull.name), cases_source=cases.source)
+    nf = [not_found("check2_rule")]
     return CriterionResult("parametric roll, level 2 check 2", ds, steps, outcome, verdict, nf, missing=missing)
