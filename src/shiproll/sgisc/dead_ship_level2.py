@@ -116,6 +116,92 @@ def _wind_speeds(wind_speed, diagram):
     return u
 
 
+def _roll_model_of(ship, inertia, *, kg, zeta, omega_n, kxx, draught, rho):
+    """``(ship, inertia, report lines)``: a hull made a roll model on its GZ, a hull roll model taken at 0 kn, a
+    roll model as it is."""
+    from ..hull import Hull
+
+    if isinstance(ship, Hull):
+        if kg is None or zeta is None:
+            raise ValueError("a hull needs its loading and damping for a roll model: pass kg= [m], zeta= and "
+                             "omega_n= [rad/s] or kxx= [m]")
+        if inertia is not None:
+            raise ValueError("a hull brings its own total inertia (from omega_n); leave inertia= out")
+        return dead_ship_roll_model(ship, kg=kg, zeta=zeta, omega_n=omega_n, kxx=kxx, draught=draught, rho=rho)
+    if any(v is not None for v in (kg, zeta, omega_n, kxx, draught)):
+        raise ValueError("kg=, zeta=, omega_n=, kxx= and draught= build the roll model of a hull; with a roll model "
+                         "given as ship, leave them out")
+    if hasattr(ship, "at_speed"):  # a hull roll model: the dead ship has no way, so its damping at zero speed
+        ship = ship.at_speed(0.0)
+        return ship, inertia, [("damping", f"the hull's at 0 kn (the ship has no way): zeta {ship.model.zeta:.5g}, "
+                                           f"quadratic {ship.model.quadratic_damping:.4g} 1/rad")]
+    return ship, inertia, []
+
+
+def _sea_state_runs(ship, diagram, U, speeds, wind_of, failure_angle, options):
+    """Counts and event probabilities per sea state, one :func:`shiproll.seaway.assess` per wind speed."""
+    from ..seaway import ScatterDiagram, Wind, assess
+
+    names = ("event_count", "realisations_used", "event_probability", "event_probability_lower",
+             "event_probability_upper")
+    p = diagram.probability
+    run = p > 0
+    cell = {k: np.full(diagram.shape, np.nan) for k in names}
+    for u in speeds:
+        mask = run & (U == u)
+        sub = np.where(mask, p, 0.0)
+        dg = ScatterDiagram(hs=diagram.hs, tz=diagram.tz, probability=sub / sub.sum(), spectrum=diagram.spectrum,
+                            gamma=diagram.gamma)
+        wind = Wind(speed=u, **wind_of) if u > 0 else None
+        ds = assess(ship, dg, wind=wind, angles=None if failure_angle is None else [failure_angle], **options)
+        for k in names:
+            v = ds[f"capsize_{k}"].values if failure_angle is None else ds[k].values[..., 0]
+            cell[k][mask] = v[mask]
+    return cell
+
+
+def _largest_contributions(diagram, U, cell, contrib, top):
+    """Report lines of the ``top`` sea states contributing most to C."""
+    p, n = diagram.probability, diagram.shape[1]
+    cs, lo, hi = cell["event_probability"], cell["event_probability_lower"], cell["event_probability_upper"]
+    lines = []
+    for flat in np.argsort(-contrib, axis=None, kind="stable"):
+        i, j = divmod(int(flat), n)
+        if not p[i, j] > 0 or len(lines) >= top:
+            continue
+        lines.append((f"sea state Hs {diagram.hs[i]:g} m, Tz {diagram.tz[j]:g} s",
+                      f"W {p[i, j]:.4g}, U {U[i, j]:g} m/s, C_S {cs[i, j]:.4g} [{lo[i, j]:.3g}, {hi[i, j]:.3g}] "
+                      f"({int(cell['event_count'][i, j])} / {int(cell['realisations_used'][i, j])}), "
+                      f"W C_S {contrib[i, j]:.4g}"))
+    return lines
+
+
+def _level2_dataset(diagram, U, cell, contrib, index, r0, exposure, fa):
+    """The dataset of level 2 over ``(hs, tz)`` with the index, its bounds and the inputs, units on each."""
+    import xarray as xr
+
+    C, C_lo, C_hi = index
+    hz = ("hs", "tz")
+    nan = float("nan")
+    data = {"sea_state_probability": (hz, diagram.probability, attrs("sea_state_probability")),
+            "sea_state_wind_speed": (hz, U, attrs("sea_state_wind_speed")),
+            "event_count": (hz, cell["event_count"], attrs("event_count")),
+            "realisations_used": (hz, cell["realisations_used"], attrs("realisations_used")),
+            "short_term_index": (hz, cell["event_probability"], attrs("short_term_index")),
+            "short_term_index_lower": (hz, cell["event_probability_lower"], attrs("short_term_index_lower")),
+            "short_term_index_upper": (hz, cell["event_probability_upper"], attrs("short_term_index_upper")),
+            "short_term_contribution": (hz, contrib, attrs("short_term_contribution")),
+            "dead_ship_index": ((), C, attrs("dead_ship_index")),
+            "dead_ship_index_lower": ((), C_lo, attrs("dead_ship_index_lower")),
+            "dead_ship_index_upper": ((), C_hi, attrs("dead_ship_index_upper")),
+            "r_ds0": ((), nan if r0 is None else r0, attrs("r_ds0")),
+            "exposure_time": ((), exposure, attrs("exposure_time")),
+            "failure_angle": ((), nan if fa is None else fa, attrs("failure_angle"))}
+    coords = {"hs": ("hs", diagram.hs, attrs("significant_wave_height")),
+              "tz": ("tz", diagram.tz, attrs("zero_crossing_period"))}
+    return xr.Dataset(data, coords=coords)
+
+
 def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_speed=None, wind_area=None,
                      wind_lever=None, wind_coefficient=1.0, gusts=True, inertia=None, alpha0=1.0,
                      failure_angle=None, r_ds0=None, level=0.95, n_components=None, gust_components=None, top=5,
@@ -177,33 +263,13 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
     >>> res.outcome, res.dataset.short_term_index.dims
     ('undetermined', ('hs', 'tz'))
     """
-    import xarray as xr
-
-    from ..hull import Hull
-    from ..seaway import ScatterDiagram, Wind, assess
+    from ..seaway import ScatterDiagram
     from ..seaway.scatter import long_term
 
     if not isinstance(diagram, ScatterDiagram):
         raise TypeError(f"diagram must be a shiproll.seaway.ScatterDiagram, got {type(diagram).__name__}")
-    model_lines = []
-    if isinstance(ship, Hull):
-        if kg is None or zeta is None:
-            raise ValueError("a hull needs its loading and damping for a roll model: pass kg= [m], zeta= and "
-                             "omega_n= [rad/s] or kxx= [m]")
-        if inertia is not None:
-            raise ValueError("a hull brings its own total inertia (from omega_n); leave inertia= out")
-        ship, inertia, model_lines = dead_ship_roll_model(ship, kg=kg, zeta=zeta, omega_n=omega_n, kxx=kxx,
-                                                          draught=draught, rho=rho)
-    elif hasattr(ship, "at_speed"):  # a hull roll model: the dead ship has no way, so its damping at zero speed
-        if any(v is not None for v in (kg, zeta, omega_n, kxx, draught)):
-            raise ValueError("kg=, zeta=, omega_n=, kxx= and draught= build the roll model of a hull; with a roll "
-                             "model given as ship, leave them out")
-        ship = ship.at_speed(0.0)
-        model_lines.append(("damping", f"the hull's at 0 kn (the ship has no way): zeta {ship.model.zeta:.5g}, "
-                                       f"quadratic {ship.model.quadratic_damping:.4g} 1/rad"))
-    elif any(v is not None for v in (kg, zeta, omega_n, kxx, draught)):
-        raise ValueError("kg=, zeta=, omega_n=, kxx= and draught= build the roll model of a hull; with a roll model "
-                         "given as ship, leave them out")
+    ship, inertia, model_lines = _roll_model_of(ship, inertia, kg=kg, zeta=zeta, omega_n=omega_n, kxx=kxx,
+                                                draught=draught, rho=rho)
     r0 = None if r_ds0 is None else positive_float("r_ds0", r_ds0)
     fa = None if failure_angle is None else positive_float("failure_angle", failure_angle)
     if fa is not None and fa > math.pi:
@@ -219,24 +285,11 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
         raise ValueError("store= keeps one run of one diagram; with a wind speed that differs between sea states "
                          "leave it out")
     m, n = diagram.shape
-    names = ("event_count", "realisations_used", "event_probability", "event_probability_lower",
-             "event_probability_upper")
-    cell = {k: np.full((m, n), np.nan) for k in names}
-    for u in speeds:
-        mask = run & (U == u)
-        sub = np.where(mask, p, 0.0)
-        dg = ScatterDiagram(hs=diagram.hs, tz=diagram.tz, probability=sub / sub.sum(), spectrum=diagram.spectrum,
-                            gamma=diagram.gamma)
-        wind = None
-        if u > 0:
-            wind = Wind(speed=u, area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient, gusts=gusts,
-                        n_components=gust_components)
-        ds = assess(ship, dg, exposure=exposure, realisations=realisations, seed=seed, wind=wind, alpha0=alpha0,
-                    inertia=inertia, angles=None if fa is None else [fa], n_components=n_components, level=level,
-                    **run_options)
-        for k in names:
-            v = ds[f"capsize_{k}"].values if fa is None else ds[k].values[..., 0]
-            cell[k][mask] = v[mask]
+    wind_of = dict(area=wind_area, lever=wind_lever, drag_coefficient=wind_coefficient, gusts=gusts,
+                   n_components=gust_components)
+    cell = _sea_state_runs(ship, diagram, U, speeds, wind_of, fa, dict(
+        exposure=exposure, realisations=realisations, seed=seed, alpha0=alpha0, inertia=inertia,
+        n_components=n_components, level=level, **run_options))
     cs, lo, hi = cell["event_probability"], cell["event_probability_lower"], cell["event_probability_upper"]
     contrib = np.where(run, p * np.where(np.isfinite(cs), cs, 0.0), 0.0)
     C, C_lo, C_hi = (float(v) for v in long_term({"c": cs, "lo": lo, "hi": hi}, p).values())
@@ -270,38 +323,10 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
                f"Z = {float(wind_lever):g} m, C_m = {float(wind_coefficient):g}, "
                f"{'Davenport gusts' if gusts else 'steady'}"),
               ("C_S,i", f"counted probability k / n within the exposure, {pct} Clopper-Pearson bounds")]
-    order = np.argsort(-contrib, axis=None, kind="stable")
-    shown = 0
-    for flat in order:
-        i, j = divmod(int(flat), n)
-        if not run[i, j] or shown >= int(top):
-            continue
-        shown += 1
-        steps.append((f"sea state Hs {diagram.hs[i]:g} m, Tz {diagram.tz[j]:g} s",
-                      f"W {p[i, j]:.4g}, U {U[i, j]:g} m/s, C_S {cs[i, j]:.4g} [{lo[i, j]:.3g}, {hi[i, j]:.3g}] "
-                      f"({int(cell['event_count'][i, j])} / {int(cell['realisations_used'][i, j])}), "
-                      f"W C_S {contrib[i, j]:.4g}"))
+    steps += _largest_contributions(diagram, U, cell, contrib, int(top))
     steps += [("C = sum W_i C_S,i", f"{C:.6g}"), (f"bounds ({pct}, sums of the sea states')", band),
               ("R_DS0", "not given" if r0 is None else f"{r0:g} (given)")]
-    hz = ("hs", "tz")
-    nan = float("nan")
-    data = {"sea_state_probability": (hz, p, attrs("sea_state_probability")),
-            "sea_state_wind_speed": (hz, U, attrs("sea_state_wind_speed")),
-            "event_count": (hz, cell["event_count"], attrs("event_count")),
-            "realisations_used": (hz, cell["realisations_used"], attrs("realisations_used")),
-            "short_term_index": (hz, cs, attrs("short_term_index")),
-            "short_term_index_lower": (hz, lo, attrs("short_term_index_lower")),
-            "short_term_index_upper": (hz, hi, attrs("short_term_index_upper")),
-            "short_term_contribution": (hz, contrib, attrs("short_term_contribution")),
-            "dead_ship_index": ((), C, attrs("dead_ship_index")),
-            "dead_ship_index_lower": ((), C_lo, attrs("dead_ship_index_lower")),
-            "dead_ship_index_upper": ((), C_hi, attrs("dead_ship_index_upper")),
-            "r_ds0": ((), nan if r0 is None else r0, attrs("r_ds0")),
-            "exposure_time": ((), float(exposure), attrs("exposure_time")),
-            "failure_angle": ((), nan if fa is None else fa, attrs("failure_angle"))}
-    coords = {"hs": ("hs", diagram.hs, attrs("significant_wave_height")),
-              "tz": ("tz", diagram.tz, attrs("zero_crossing_period"))}
-    ds = xr.Dataset(data, coords=coords)
+    ds = _level2_dataset(diagram, U, cell, contrib, (C, C_lo, C_hi), r0, float(exposure), fa)
     ds.attrs.update(criterion="dead-ship condition, level 2", outcome=outcome, realisations=int(realisations),
                     seed=int(seed), confidence_level=float(level), spectrum=diagram.spectrum, gamma=diagram.gamma,
                     n_components="converged" if n_components is None else int(n_components),
