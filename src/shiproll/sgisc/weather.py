@@ -169,51 +169,38 @@ def _tables(standard, bilge_keel_area, s_fields):
     return out
 
 
-def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, downflooding_angle,
-             draught, waterline_length, wind_pressure, rho, criterion, extra_not_found, standard=None,
-             bilge_keel_area=None, s_fields=("weather_s",)):
-    import xarray as xr
-
-    if bilge_keel_area is not None:
-        bilge_keel_area = nonnegative_float("bilge_keel_area", bilge_keel_area)
-    tables = _tables(standard, bilge_keel_area, s_fields)
-    A, factors, t1_given = _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, tables)
-    kg = finite_float("kg", kg)
-    P = positive_float("wind_pressure", wind_pressure)
-    tf = None if downflooding_angle is None else _checked_angle("downflooding_angle", downflooding_angle)
+def _particulars(hull, kg, draught, waterline_length, rho):
+    """Displacement, draught, beam, length, C_B, GM, OG, r, C and the roll period T of the weather criterion."""
     hyd = hull.hydrostatics(draught=draught, rho=rho)  # GM below: a negative one is refused, not warned of
     d = float(hyd.draught)
     gm = float(hyd.km) - kg
     if gm <= 0:
         raise ValueError(f"GM = {gm:.4g} m is not positive at KG = {kg:g} m: the weather criterion needs an upright "
                          "ship with a roll period; lower KG")
-    mass = float(hyd.displacement)
-    vol = float(hyd.displacement_volume)
+    mass, vol = float(hyd.displacement), float(hyd.displacement_volume)
     B = float(hull.at_draught(d).beam if hull.draught != d else hull.beam)
     L = hull.length if waterline_length is None else positive_float("waterline_length", waterline_length)
-    cb = vol / (L * B * d)
     og = kg - d
-    r = 0.73 + 0.6 * og / d
     C = roll_period_coefficient(B, d, L)
-    T = 2.0 * C * B / math.sqrt(gm)
-    Z = positive_float("wind_lever", wind_lever) if wind_lever is not None else (
-        finite_float("area_centre_height", area_centre_height) + 0.5 * d)
-    if Z <= 0:
-        raise ValueError(f"Z = area_centre_height + d / 2 = {Z:.4g} m is not positive; the centre of the lateral "
-                         "area lies too far below the waterline")
-    lw1 = P * A * Z / (G * mass)
-    lw2 = GUST_FACTOR * lw1
+    return dict(mass=mass, vol=vol, d=d, B=B, L=L, cb=vol / (L * B * d), gm=gm, og=og, r=0.73 + 0.6 * og / d,
+                C=C, T=2.0 * C * B / math.sqrt(gm))
+
+
+def _tabled_factors(factors, tables, standard, ship, bilge_keel_area):
+    """The factors X1, X2, k, s, those marked TABLE read from the standard's tables; ``(factors, read)``."""
     read = {}
     if factors is not None:
-        at = {"x1": B / d, "x2": cb, "s": T,
-              "k": None if bilge_keel_area is None else float(bilge_keel_area) / (L * B)}
+        at = {"x1": ship["B"] / ship["d"], "x2": ship["cb"], "s": ship["T"],
+              "k": None if bilge_keel_area is None else float(bilge_keel_area) / (ship["L"] * ship["B"])}
         for n, v in factors.items():
             if v is TABLE:
                 factors[n] = positive_float(n, standard.lookup(tables[n], at[n]))
                 read[n] = (tables[n], at[n])
-    th1 = t1_given if t1_given is not None else roll_back_angle(r=r, **factors)
+    return factors, read
 
-    gz = _GZ(hull, d, kg, rho)
+
+def _balance(gz, lw1, lw2, th1, tf):
+    """The angles and areas of the criterion on the GZ curve, with its outcome and verdict."""
     grid = np.arange(0.0, math.pi + 0.5 * GRID_STEP, GRID_STEP)
     grid[-1] = math.pi
     table = gz(grid)
@@ -240,63 +227,110 @@ def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, 
         outcome = NOT_VULNERABLE if met else VULNERABLE
         verdict = (f"area b = {area_b:.5f} {'>=' if met else '<'} area a = {area_a:.5f} m rad "
                    f"(b / a = {ratio:.3f})")
+    return dict(grid=grid, table=table, vanish=vanish, th0=th0, thr=thr, thc=thc, th2=th2, area_a=area_a,
+                area_b=area_b, ratio=ratio, outcome=outcome, verdict=verdict)
 
-    def deg(x):
-        return "none" if x is None or not math.isfinite(x) else f"{math.degrees(x):.3f} deg ({x:.5f} rad)"
 
-    how_z = ("given" if wind_lever is not None else
-             f"area centre {float(area_centre_height):.3f} m above the waterline + d / 2")
+def _deg(x):
+    return "none" if x is None or not math.isfinite(x) else f"{math.degrees(x):.3f} deg ({x:.5f} rad)"
+
+
+def _weather_steps(ship, bal, *, kg, P, A, Z, how_z, lw1, lw2, th1, tf, factors, read, standard, rho,
+                   length_given):
+    """Every step of the criterion as the report prints it."""
     if factors is None:
-        t1_line = ("theta1", f"{deg(th1)} (given)")
+        t1_line = ("theta1", f"{_deg(th1)} (given)")
         factor_lines = []
     else:
-        t1_line = ("theta1 = 109 k X1 X2 sqrt(r s)", deg(th1))
+        t1_line = ("theta1 = 109 k X1 X2 sqrt(r s)", _deg(th1))
         names = {"x1": "X1", "x2": "X2", "k": "k", "s": "s"}
         over = {"x1": "B / d", "x2": "C_B", "k": "A_k / (L B)", "s": "T"}
         factor_lines = [(names[n], f"{factors[n]:.4g} " + (
             f"(the standard's {read[n][0]} at {over[n]} = {read[n][1]:.4g}: {standard.sources[read[n][0]]})"
             if n in read else "(given)")) for n in ("x1", "x2", "k", "s")]
+    th0, thr, thc, th2, table, grid = bal["th0"], bal["thr"], bal["thc"], bal["th2"], bal["table"], bal["grid"]
     lim = {"theta_f (downflooding)": tf, "50 deg": THETA2_CAP, "theta_c": thc}
     which = min((v, n) for n, v in lim.items() if v is not None)[1] if (th0 is not None and thr is not None) else ""
-    steps = [("displacement Delta", f"{mass / 1000.0:.2f} t ({vol:.2f} m^3 at rho {rho:g} kg/m^3)"),
-             ("draught d", f"{d:.4f} m"), ("beam B", f"{B:.4f} m"),
-             ("length L_wl", f"{L:.3f} m ({'given' if waterline_length is not None else 'the hull length'})"),
-             ("block coefficient C_B = V / (L B d)", f"{cb:.4f}"),
-             ("KG", f"{kg:.4f} m"), ("GM", f"{gm:.4f} m"),
-             ("OG = KG - d", f"{og:.4f} m"), ("r = 0.73 + 0.6 OG / d", f"{r:.4f}"),
-             ("C = 0.373 + 0.023 B / d - 0.043 L_wl / 100", f"{C:.4f}"),
-             ("roll period T = 2 C B / sqrt(GM)", f"{T:.3f} s"),
-             *factor_lines, t1_line,
-             ("wind pressure P", f"{P:g} Pa"), ("lateral area A", f"{A:.2f} m^2"), ("lever Z", f"{Z:.4f} m ({how_z})"),
-             ("lw1 = P A Z / (1000 g Delta)", f"{lw1:.5f} m"), ("lw2 = 1.5 lw1", f"{lw2:.5f} m"),
-             ("GZ", f"largest {table.max():.4f} m at {math.degrees(grid[int(np.argmax(table))]):.0f} deg, "
-                    f"vanishing at {deg(vanish)}; trim free"),
-             ("theta0 (lw1 = GZ)", deg(th0)),
-             ("theta0 - theta1", deg(None if th0 is None else th0 - th1)),
-             ("first intercept of lw2 with GZ", deg(thr)),
-             ("theta_c (second intercept)", deg(thc)),
-             ("theta_f (downflooding)", "not given" if tf is None else deg(tf)),
-             ("theta2 = min(theta_f, 50 deg, theta_c)", f"{deg(th2)}{f' ({which})' if which else ''}"),
-             ("area a", f"{area_a:.6f} m rad"), ("area b", f"{area_b:.6f} m rad"), ("b / a", f"{ratio:.4f}")]
-    nf = list(extra_not_found)
-    nf.append(not_found("weather_theta0"))
-    val = {"displacement": mass, "displacement_volume": vol, "draught": d, "waterline_beam": B,
-           "waterline_length": L, "block_coefficient": cb, "kg": kg, "gm": gm, "og": og,
-           "roll_factor_r": r, "roll_period_coefficient": C, "roll_period": T, "wind_pressure": P,
+    return [("displacement Delta", f"{ship['mass'] / 1000.0:.2f} t ({ship['vol']:.2f} m^3 at rho {rho:g} kg/m^3)"),
+            ("draught d", f"{ship['d']:.4f} m"), ("beam B", f"{ship['B']:.4f} m"),
+            ("length L_wl", f"{ship['L']:.3f} m ({'given' if length_given else 'the hull length'})"),
+            ("block coefficient C_B = V / (L B d)", f"{ship['cb']:.4f}"),
+            ("KG", f"{kg:.4f} m"), ("GM", f"{ship['gm']:.4f} m"),
+            ("OG = KG - d", f"{ship['og']:.4f} m"), ("r = 0.73 + 0.6 OG / d", f"{ship['r']:.4f}"),
+            ("C = 0.373 + 0.023 B / d - 0.043 L_wl / 100", f"{ship['C']:.4f}"),
+            ("roll period T = 2 C B / sqrt(GM)", f"{ship['T']:.3f} s"),
+            *factor_lines, t1_line,
+            ("wind pressure P", f"{P:g} Pa"), ("lateral area A", f"{A:.2f} m^2"), ("lever Z", f"{Z:.4f} m ({how_z})"),
+            ("lw1 = P A Z / (1000 g Delta)", f"{lw1:.5f} m"), ("lw2 = 1.5 lw1", f"{lw2:.5f} m"),
+            ("GZ", f"largest {table.max():.4f} m at {math.degrees(grid[int(np.argmax(table))]):.0f} deg, "
+                   f"vanishing at {_deg(bal['vanish'])}; trim free"),
+            ("theta0 (lw1 = GZ)", _deg(th0)),
+            ("theta0 - theta1", _deg(None if th0 is None else th0 - th1)),
+            ("first intercept of lw2 with GZ", _deg(thr)),
+            ("theta_c (second intercept)", _deg(thc)),
+            ("theta_f (downflooding)", "not given" if tf is None else _deg(tf)),
+            ("theta2 = min(theta_f, 50 deg, theta_c)", f"{_deg(th2)}{f' ({which})' if which else ''}"),
+            ("area a", f"{bal['area_a']:.6f} m rad"), ("area b", f"{bal['area_b']:.6f} m rad"),
+            ("b / a", f"{bal['ratio']:.4f}")]
+
+
+def _weather_dataset(ship, bal, *, kg, P, A, Z, lw1, lw2, th1, tf, factors):
+    """The criterion's dataset: every number of the report as a scalar with units, GZ over heel."""
+    import xarray as xr
+
+    nan = float("nan")
+    th0, thr, thc = bal["th0"], bal["thr"], bal["thc"]
+    val = {"displacement": ship["mass"], "displacement_volume": ship["vol"], "draught": ship["d"],
+           "waterline_beam": ship["B"], "waterline_length": ship["L"], "block_coefficient": ship["cb"], "kg": kg,
+           "gm": ship["gm"], "og": ship["og"], "roll_factor_r": ship["r"], "roll_period_coefficient": ship["C"],
+           "roll_period": ship["T"], "wind_pressure": P,
            "lateral_area": A, "wind_lever": Z, "steady_wind_heeling_lever": lw1, "gust_wind_heeling_lever": lw2,
            "roll_back_angle": th1, "steady_heel_angle": nan if th0 is None else th0,
            "gust_intercept_angle": nan if thr is None else thr,
            "second_intercept_angle": nan if thc is None else thc,
-           "downflooding_angle": nan if tf is None else tf, "limit_angle_theta2": th2,
-           "vanishing_angle": vanish, "area_a": area_a, "area_b": area_b, "area_ratio": ratio}
+           "downflooding_angle": nan if tf is None else tf, "limit_angle_theta2": bal["th2"],
+           "vanishing_angle": bal["vanish"], "area_a": bal["area_a"], "area_b": bal["area_b"],
+           "area_ratio": bal["ratio"]}
     for n in ("x1", "x2", "k", "s"):
         val[f"factor_{n}"] = nan if factors is None else factors[n]
     data = {n: ((), v, attrs(n)) for n, v in val.items()}
-    data["gz"] = (("heel_angle",), table, attrs("gz"))
-    ds = xr.Dataset(data, coords={"heel_angle": ("heel_angle", grid, attrs("heel_angle"))})
-    ds.attrs.update(criterion=criterion, outcome=outcome, hull=str(hull.name), free_trim=1,
+    data["gz"] = (("heel_angle",), bal["table"], attrs("gz"))
+    return xr.Dataset(data, coords={"heel_angle": ("heel_angle", bal["grid"], attrs("heel_angle"))})
+
+
+def _weather(hull, *, kg, lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, downflooding_angle,
+             draught, waterline_length, wind_pressure, rho, criterion, extra_not_found, standard=None,
+             bilge_keel_area=None, s_fields=("weather_s",)):
+    if bilge_keel_area is not None:
+        bilge_keel_area = nonnegative_float("bilge_keel_area", bilge_keel_area)
+    tables = _tables(standard, bilge_keel_area, s_fields)
+    A, factors, t1_given = _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, tables)
+    kg = finite_float("kg", kg)
+    P = positive_float("wind_pressure", wind_pressure)
+    tf = None if downflooding_angle is None else _checked_angle("downflooding_angle", downflooding_angle)
+    ship = _particulars(hull, kg, draught, waterline_length, rho)
+    Z = positive_float("wind_lever", wind_lever) if wind_lever is not None else (
+        finite_float("area_centre_height", area_centre_height) + 0.5 * ship["d"])
+    if Z <= 0:
+        raise ValueError(f"Z = area_centre_height + d / 2 = {Z:.4g} m is not positive; the centre of the lateral "
+                         "area lies too far below the waterline")
+    lw1 = P * A * Z / (G * ship["mass"])
+    lw2 = GUST_FACTOR * lw1
+    factors, read = _tabled_factors(factors, tables, standard, ship, bilge_keel_area)
+    th1 = t1_given if t1_given is not None else roll_back_angle(r=ship["r"], **factors)
+    gz = _GZ(hull, ship["d"], kg, rho)
+    bal = _balance(gz, lw1, lw2, th1, tf)
+    how_z = ("given" if wind_lever is not None else
+             f"area centre {float(area_centre_height):.3f} m above the waterline + d / 2")
+    common = dict(kg=kg, P=P, A=A, Z=Z, lw1=lw1, lw2=lw2, th1=th1, tf=tf, factors=factors)
+    steps = _weather_steps(ship, bal, how_z=how_z, read=read, standard=standard, rho=rho,
+                           length_given=waterline_length is not None, **common)
+    nf = list(extra_not_found)
+    nf.append(not_found("weather_theta0"))
+    ds = _weather_dataset(ship, bal, **common)
+    ds.attrs.update(criterion=criterion, outcome=bal["outcome"], hull=str(hull.name), free_trim=1,
                     source="IS Code A.749(18) 3.2.2 (2008 IS Code part A 2.3)", gz_evaluations=gz.calls)
-    return CriterionResult(criterion, ds, steps, outcome, verdict, nf, searched=SEARCHED)
+    return CriterionResult(criterion, ds, steps, bal["outcome"], bal["verdict"], nf, searched=SEARCHED)
 
 
 _PARAMS = """
