@@ -49,6 +49,71 @@ def natural_frequency(gm_calm, *, omega_n=None, kxx=None, g=G):
                                          "it was put there)")
 
 
+_CASE_COLUMNS = ("gm_wave_mean", "gm_wave_min", "gm_wave_max", "modulation", "natural_omega_wave",
+                 "largest_floquet_exponent", "unstable_speed", "unstable_ratio")
+
+
+def _check1_case(i, cases, xc, gm, calm, law, Vs, n_speeds, grid):
+    """One wave case of check 1: its GM swing, its stability over speed and heading, ``C_i`` and the report line."""
+    lam, H = float(cases.wave_length[i]), float(cases.wave_height[i])
+    out = {n: np.nan for n in _CASE_COLUMNS}
+    out.update(gm_wave_min=gm.min(), gm_wave_max=gm.max(), harmonic=0, bands=[[], []],
+               ratio=np.full((grid.size, 2), np.nan), expo=np.full((grid.size, 2), np.nan),
+               stable=np.full((grid.size, 2), np.nan))
+    try:
+        mean, h, m = gm_modulation(gm, xc, lam)
+    except ValueError:  # the mean GM is not positive: unstable upright on average
+        out.update(gm_wave_mean=float(np.mean(gm)), c_i=1,
+                   line=(f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: mean GM "
+                                      f"{np.mean(gm):.4f} m <= 0, C_i = 1"))
+        return out
+    st = case_stability(gm_mean=mean, modulation=h, harmonic=m, gm_calm=calm["gm"], omega_n=calm["w0"],
+                        wave_length=lam, service_speed=Vs, zeta=law, n_speeds=n_speeds)
+    on_grid = np.searchsorted(st["speed"], grid)  # the even speeds are among the case's speeds
+    out.update(gm_wave_mean=mean, modulation=h, harmonic=m, natural_omega_wave=st["natural_omega_wave"],
+               largest_floquet_exponent=st["max_exponent"], unstable_speed=st["unstable_speed"],
+               unstable_ratio=st["unstable_ratio"], c_i=st["c_i"], bands=st["bands"],
+               ratio=st["frequency_ratio"][on_grid], expo=st["floquet_exponent"][on_grid],
+               stable=np.where(np.isfinite(st["floquet_exponent"][on_grid]), ~st["unstable"][on_grid], np.nan))
+    where = "; ".join(f"{name} seas {describe_bands(st['bands'][b], Vs)}" for b, name in ((1, "head"), (0, "following")))
+    out["line"] = (f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: GM "
+                                f"{gm.min():.4f}..{gm.max():.4f} m, mean {mean:.4f} m, h {h:.4f} (x{m}), "
+                                f"{where}, C_i = {out['c_i']}")
+    return out
+
+
+def _check1_dataset(cases, per_case, grid, scalars, law):
+    """The dataset of check 1 with units on every variable."""
+    import xarray as xr
+
+    nan = float("nan")
+    wc = ("wave_case",)
+    g3 = wc + ("ship_speed", "wave_heading")
+    band_lo, band_hi = band_arrays([r["bands"] for r in per_case])
+    rpr0 = scalars["rpr0"]
+    data = {"wave_length": (wc, cases.wave_length, attrs("wave_length")),
+            "wave_height": (wc, cases.wave_height, attrs("wave_height")),
+            "case_weight": (wc, cases.weight, attrs("case_weight")),
+            "modulation_harmonic": (wc, np.array([r["harmonic"] for r in per_case], np.int64),
+                                    attrs("modulation_harmonic")),
+            "case_index": (wc, np.array([r["c_i"] for r in per_case], np.int64), attrs("case_index")),
+            "frequency_ratio": (g3, np.array([r["ratio"] for r in per_case]), attrs("frequency_ratio")),
+            "floquet_exponent": (g3, np.array([r["expo"] for r in per_case]), attrs("floquet_exponent")),
+            "stable": (g3, np.array([r["stable"] for r in per_case]), attrs("stable"))}
+    data.update({name: (wc, np.array([float(r[name]) for r in per_case]), attrs(name)) for name in _CASE_COLUMNS})
+    data.update({"c1": ((), scalars["c1"], attrs("c1")), "r_pr0": ((), nan if rpr0 is None else rpr0, attrs("r_pr0")),
+                 "gm": ((), scalars["gm"], attrs("gm")), "natural_omega": ((), scalars["w0"], attrs("natural_omega")),
+                 "damping_ratio": ((), law(scalars["Vs"]), attrs("damping_ratio")),
+                 "damping_ratio_at_speed": (("ship_speed",), np.array([law(u) for u in grid]),
+                                            attrs("damping_ratio_at_speed")),
+                 "unstable_band_lower": (wc + ("wave_heading", "band"), band_lo, attrs("unstable_band_lower")),
+                 "unstable_band_upper": (wc + ("wave_heading", "band"), band_hi, attrs("unstable_band_upper")),
+                 "service_speed": ((), scalars["Vs"], attrs("service_speed"))})
+    return xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(len(cases)), attrs("wave_case")),
+                                    "ship_speed": ("ship_speed", grid, attrs("ship_speed")),
+                                    "wave_heading": ("wave_heading", np.array(HEADINGS), attrs("wave_heading"))})
+
+
 def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=None, kxx=None, r_pr0=None,
                              draught=None, n_crests=8, n_speeds=21, rho=1025.0, free_trim=True):
     """Level 2 check 1 of parametric roll over a table of wave cases, with every step reported.
@@ -107,8 +172,6 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     >>> res.outcome
     'not vulnerable'
     """
-    import xarray as xr
-
     WaveCases.check(cases)
     kg = finite_float("kg", kg)
     Vs = nonnegative_float("service_speed", service_speed)
@@ -119,58 +182,30 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
     nc = count("n_crests", n_crests, minimum=4)
     count("n_speeds", n_speeds, minimum=2)
     k = len(cases)
-    cols = {name: np.full(k, np.nan) for name in
-            ("gm_wave_mean", "gm_wave_min", "gm_wave_max", "modulation", "natural_omega_wave",
-             "largest_floquet_exponent", "unstable_speed", "unstable_ratio")}
     grid = np.linspace(0.0, Vs, int(n_speeds))
-    ratio_grid = np.full((k, grid.size, 2), np.nan)
-    expo_grid = np.full((k, grid.size, 2), np.nan)
-    stable_grid = np.full((k, grid.size, 2), np.nan)
-    harmonic = np.zeros(k, np.int64)
-    c = np.zeros(k, np.int64)
-    bands = [[[], []] for _ in range(k)]
-    gmc = w0 = how = T = None
-    case_lines = []
-    for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
+    calm = {}
+
+    def balanced(i, lam, H):
         xc = crest_positions(hull, float(lam), nc)
         wave = gz_in_waves(hull, wave_length=float(lam), wave_height=float(H), crest_positions=xc,
                            heel_angles=[0.0], draught=draught, kg=kg, rho=rho, free_trim=free_trim)
-        if gmc is None:
-            gmc, T = float(wave["gm"]), float(wave.attrs["draught"])
-            if gmc <= 0:
-                raise ValueError(f"the calm-water GM is {gmc:.4g} m, not positive; lower kg")
-            w0, how = natural_frequency(gmc, omega_n=omega_n, kxx=kxx)
+        if not calm:
+            calm["gm"], calm["T"] = float(wave["gm"]), float(wave.attrs["draught"])
+            if calm["gm"] <= 0:
+                raise ValueError(f"the calm-water GM is {calm['gm']:.4g} m, not positive; lower kg")
+            calm["w0"], calm["how"] = natural_frequency(calm["gm"], omega_n=omega_n, kxx=kxx)
         gm = wave["gm_wave"].values
         if not np.all(np.isfinite(gm)):
             raise ValueError(f"wave case {i} (lambda = {lam:g} m, H = {H:g} m): the hull could not be balanced at "
                              "some crest position; check the hull's depth or the case")
-        cols["gm_wave_min"][i], cols["gm_wave_max"][i] = gm.min(), gm.max()
-        try:
-            mean, h, m = gm_modulation(gm, xc, float(lam))
-        except ValueError:  # the mean GM is not positive: unstable upright on average
-            cols["gm_wave_mean"][i] = float(np.mean(gm))
-            c[i] = 1
-            case_lines.append((f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: mean GM "
-                                             f"{np.mean(gm):.4f} m <= 0, C_i = 1"))
-            continue
-        out = case_stability(gm_mean=mean, modulation=h, harmonic=m, gm_calm=gmc, omega_n=w0,
-                             wave_length=float(lam), service_speed=Vs, zeta=law, n_speeds=n_speeds)
-        cols["gm_wave_mean"][i], cols["modulation"][i], harmonic[i] = mean, h, m
-        cols["natural_omega_wave"][i] = out["natural_omega_wave"]
-        cols["largest_floquet_exponent"][i] = out["max_exponent"]
-        cols["unstable_speed"][i] = out["unstable_speed"]
-        cols["unstable_ratio"][i] = out["unstable_ratio"]
-        c[i] = out["c_i"]
-        bands[i] = out["bands"]
-        on_grid = np.searchsorted(out["speed"], grid)  # the even speeds are among the case's speeds
-        ratio_grid[i] = out["frequency_ratio"][on_grid]
-        expo_grid[i] = out["floquet_exponent"][on_grid]
-        stable_grid[i] = np.where(np.isfinite(out["floquet_exponent"][on_grid]), ~out["unstable"][on_grid], np.nan)
-        where = "; ".join(f"{name} seas {describe_bands(out['bands'][b], Vs)}"
-                          for b, name in ((1, "head"), (0, "following")))
-        case_lines.append((f"case {i}", f"lambda {lam:.2f} m, H {H:.3f} m, W {cases.weight[i]:.6g}: GM "
-                                         f"{gm.min():.4f}..{gm.max():.4f} m, mean {mean:.4f} m, h {h:.4f} (x{m}), "
-                                         f"{where}, C_i = {c[i]}"))
+        return xc, gm
+
+    per_case = []
+    for i, (lam, H) in enumerate(zip(cases.wave_length, cases.wave_height)):
+        xc, gm = balanced(i, lam, H)
+        per_case.append(_check1_case(i, cases, xc, gm, calm, law, Vs, n_speeds, grid))
+    gmc, w0, how, T = calm["gm"], calm["w0"], calm["how"], calm["T"]
+    c = np.array([r["c_i"] for r in per_case], np.int64)
     c1 = float(np.sum(cases.weight * c))
 
     nf = [not_found("level2_ci")]
@@ -187,31 +222,9 @@ def parametric_level2_check1(hull, *, kg, cases, service_speed, zeta, omega_n=No
                         f"head and following seas; ratios below {MIN_RATIO} not evaluated"),
              ("equation", "phi'' + 2 zeta omega_m phi' + omega_m^2 (1 + h cos(m omega_e t)) phi = 0, "
                           "omega_m = omega_n sqrt(GM_m / GM_C)")]
-    steps += case_lines
+    steps += [r["line"] for r in per_case]
     steps += [("C1 = sum W_i C_i", f"{c1:.6g}"), ("R_PR0", "not given" if rpr0 is None else f"{rpr0:g} (given)")]
-    nan = float("nan")
-    wc = ("wave_case",)
-    band_lo, band_hi = band_arrays(bands)
-    data = {"wave_length": (wc, cases.wave_length, attrs("wave_length")),
-            "wave_height": (wc, cases.wave_height, attrs("wave_height")),
-            "case_weight": (wc, cases.weight, attrs("case_weight")),
-            "modulation_harmonic": (wc, harmonic, attrs("modulation_harmonic")),
-            "case_index": (wc, c, attrs("case_index")),
-            "frequency_ratio": (wc + ("ship_speed", "wave_heading"), ratio_grid, attrs("frequency_ratio")),
-            "floquet_exponent": (wc + ("ship_speed", "wave_heading"), expo_grid, attrs("floquet_exponent")),
-            "stable": (wc + ("ship_speed", "wave_heading"), stable_grid, attrs("stable"))}
-    data.update({name: (wc, v, attrs(name)) for name, v in cols.items()})
-    data.update({"c1": ((), c1, attrs("c1")), "r_pr0": ((), nan if rpr0 is None else rpr0, attrs("r_pr0")),
-                 "gm": ((), gmc, attrs("gm")), "natural_omega": ((), w0, attrs("natural_omega")),
-                 "damping_ratio": ((), law(Vs), attrs("damping_ratio")),
-                 "damping_ratio_at_speed": (("ship_speed",), np.array([law(u) for u in grid]),
-                                            attrs("damping_ratio_at_speed")),
-                 "unstable_band_lower": (wc + ("wave_heading", "band"), band_lo, attrs("unstable_band_lower")),
-                 "unstable_band_upper": (wc + ("wave_heading", "band"), band_hi, attrs("unstable_band_upper")),
-                 "service_speed": ((), Vs, attrs("service_speed"))})
-    ds = xr.Dataset(data, coords={"wave_case": ("wave_case", np.arange(k), attrs("wave_case")),
-                                  "ship_speed": ("ship_speed", grid, attrs("ship_speed")),
-                                  "wave_heading": ("wave_heading", np.array(HEADINGS), attrs("wave_heading"))})
+    ds = _check1_dataset(cases, per_case, grid, dict(c1=c1, rpr0=rpr0, gm=gmc, w0=w0, Vs=Vs), law)
     ds.attrs.update(criterion="parametric roll, level 2 check 1", outcome=outcome, kg=float(kg), draught=T,
                     hull=str(hull.name), cases_source=cases.source, free_trim=int(bool(free_trim)))
     return CriterionResult("parametric roll, level 2 check 1", ds, steps, outcome, verdict, nf, missing=missing)
