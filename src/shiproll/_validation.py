@@ -205,3 +205,25 @@ def fixed_step_value(value, periods) -> float:
         raise ValueError(f"fixed_step={out:g} s is longer than the {name} ({shortest:.4g} s); a fixed-step result "
                          f"would be meaningless, use a step of at most {shortest / 20:.3g} s")
     return out
+
+
+def ship_speed(speed, length, g=None) -> float:
+    """Forward speed [m/s] of a hull ``length`` [m] long, refused when its Froude number is above 0.5 (beyond any
+    displacement ship: a speed in knots, most likely; the message gives it in m/s).
+
+    Examples
+    --------
+    >>> ship_speed(7.974, 320.0)
+    7.974
+    """
+    from .constants import G, KNOT
+
+    g = G if g is None else g
+    u = nonnegative_float("speed", speed)
+    fn = u / math.sqrt(g * length)
+    if fn > 0.5:
+        raise ValueError(
+            f"speed={u:g} m/s gives a Froude number of {fn:.2f} for a hull {length:.4g} m long, beyond any displacement "
+            f"ship: give the speed in m/s; if it is in knots, pass speed={u * KNOT:.4g} (m/s)"
+        )
+    return u

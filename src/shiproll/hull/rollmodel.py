@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._validation import finite_float, nonnegative_float, positive_float
-from ..constants import G, KNOT
+from ..constants import G
 
 DEFAULT_AMPLITUDE = (math.radians(2.0), math.radians(15.0))
 
@@ -27,14 +27,9 @@ def gz_angles() -> np.ndarray:
 
 def check_speed(speed, length, g=G) -> float:
     """Forward speed [m/s], refused when its Froude number is above 0.5 (a speed in knots, most likely)."""
-    u = nonnegative_float("speed", speed)
-    fn = u / math.sqrt(g * length)
-    if fn > 0.5:
-        raise ValueError(
-            f"speed={u:g} m/s gives a Froude number of {fn:.2f} for a hull {length:.4g} m long, beyond any displacement "
-            f"ship; if it is in knots, pass speed={u * KNOT:.4g} (m/s)"
-        )
-    return u
+    from .._validation import ship_speed
+
+    return ship_speed(speed, length, g)
 
 
 def check_bilge_keels(bilge_keels):

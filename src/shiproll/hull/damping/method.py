@@ -8,7 +8,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
-from ..._validation import ShiprollWarning, positive_float
+from ..._validation import ShiprollWarning, positive_float, ship_speed
 from . import simplified as _simp
 from .bilge_keel import as_bilge_keels, bilge_keel_damping
 from .eddy import IKEDA_1978, EddyVariant, eddy_damping, eddy_speed_factor
@@ -17,7 +17,7 @@ from .lift import lift_damping
 from .sections import Sections, as_sections
 from .wave import wave_speed_factor
 from .wave_strip import strip_wave_damping
-from ...constants import G, KNOT
+from ...constants import G
 
 COMPONENTS = ("friction", "eddy", "lift", "wave", "bilge_keel")
 LONG_NAMES = {
@@ -43,13 +43,7 @@ def check_inputs(omega, phi_a, speed, length, g):
     if np.any(phi > math.radians(30.0)):
         warnings.warn(f"roll amplitude {math.degrees(phi.max()):.0f} deg: Ikeda's components were built from "
                       "tests below about 30 deg; treat the result as an extrapolation", ShiprollWarning, stacklevel=3)
-    if not (math.isfinite(speed) and speed >= 0):
-        raise ValueError(f"speed must be >= 0 m/s, got {speed!r}")
-    froude = speed / math.sqrt(g * length)
-    if froude > 0.5:
-        raise ValueError(f"speed {speed:g} m/s gives a Froude number of {froude:.2f} on L = {length:g} m, far "
-                         f"beyond a displacement ship: give the speed in m/s (knots * {KNOT:.6f} = "
-                         f"{speed * KNOT:.3g} m/s), at the scale of the hull")
+    ship_speed(speed, length, g)
     return phi
 
 
