@@ -227,3 +227,25 @@ def ship_speed(speed, length, g=None) -> float:
             f"ship: give the speed in m/s; if it is in knots, pass speed={u * KNOT:.4g} (m/s)"
         )
     return u
+
+
+_LIMIT_WORDS = {math.pi / 2: "pi/2", math.pi: "pi", 2 * math.pi: "2 pi"}
+
+
+def angle_within(name: str, value: float, limit: float, *, positive=True, hint="math.radians(...)") -> float:
+    """An angle [rad] of magnitude at most ``limit`` (pi/2, pi or 2 pi); beyond it refused as looking like degrees.
+
+    Examples
+    --------
+    >>> angle_within("failure_angle", 0.5, math.pi)
+    0.5
+    >>> angle_within("failure_angle", 30.0, math.pi)
+    Traceback (most recent call last):
+    ...
+    ValueError: failure_angle=30 rad is beyond pi and looks like degrees; pass math.radians(...)
+    """
+    a = positive_float(name, value) if positive else finite_float(name, value)
+    if abs(a) > limit + 1e-12:
+        words = _LIMIT_WORDS.get(limit, f"{limit:g} rad")
+        raise ValueError(f"{name}={a:g} rad is beyond {words} and looks like degrees; pass {hint}")
+    return a

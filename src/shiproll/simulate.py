@@ -7,7 +7,7 @@ import warnings
 
 import numpy as np
 
-from ._validation import (LARGEST, count, finite_array, fixed_step_value, max_step_value, pair,
+from ._validation import (LARGEST, angle_within, count, finite_array, fixed_step_value, max_step_value, pair,
                           positive_float, tolerance, ShiprollWarning)
 from .barrier import Barrier, ConstantRestitution
 from .engine import integrate as _eng
@@ -32,9 +32,7 @@ def capsize_limits(model, capsize_angle):
     if np.isscalar(capsize_angle) and math.isinf(capsize_angle):
         return math.inf, -math.inf
     if np.isscalar(capsize_angle):
-        c = positive_float("capsize_angle", capsize_angle)
-        if c > math.pi:
-            raise ValueError(f"capsize_angle={c} rad is beyond pi; it looks like degrees: pass math.radians(...)")
+        c = angle_within("capsize_angle", capsize_angle, math.pi)
         return c, -c
     lo, hi = pair("capsize_angle", capsize_angle, "port [rad] < 0 < starboard [rad], or one positive angle")
     if not lo < 0 < hi:

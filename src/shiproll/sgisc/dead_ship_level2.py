@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_float, positive_float
+from .._validation import angle_within, finite_float, positive_float
 from .guideline import not_found
 from .parametric_level2 import natural_frequency
 from .result import NOT_VULNERABLE, VULNERABLE, CriterionResult, against_standard
@@ -271,9 +271,7 @@ def dead_ship_level2(ship, diagram, *, exposure, realisations, seed=0, wind_spee
     ship, inertia, model_lines = _roll_model_of(ship, inertia, kg=kg, zeta=zeta, omega_n=omega_n, kxx=kxx,
                                                 draught=draught, rho=rho)
     r0 = None if r_ds0 is None else positive_float("r_ds0", r_ds0)
-    fa = None if failure_angle is None else positive_float("failure_angle", failure_angle)
-    if fa is not None and fa > math.pi:
-        raise ValueError(f"failure_angle={fa:g} rad is beyond pi and looks like degrees; pass math.radians(...)")
+    fa = None if failure_angle is None else angle_within("failure_angle", failure_angle, math.pi)
     if wind_speed is None and (wind_area is not None or wind_lever is not None):
         raise ValueError("wind_area and wind_lever need wind_speed= [m/s] (one, one per sea state, or a function "
                          "of hs and tz); the guideline's was not found")

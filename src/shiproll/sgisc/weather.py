@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 from .._metadata import attrs
-from .._validation import finite_float, nonnegative_float, positive_float
+from .._validation import angle_within, finite_float, nonnegative_float, positive_float
 from .guideline import not_found
 from .result import NOT_VULNERABLE, VULNERABLE, CriterionResult
 
@@ -118,10 +118,7 @@ def _area(gz, lo, hi, lever, sign):
 
 
 def _checked_angle(name, value, hint="math.radians(...)"):
-    a = positive_float(name, value)
-    if a > math.pi / 2:
-        raise ValueError(f"{name}={a:g} rad is beyond pi/2 and looks like degrees; pass {hint}")
-    return a
+    return angle_within(name, value, math.pi / 2, hint=hint)
 
 
 def _inputs(lateral_area, wind_lever, area_centre_height, theta1, x1, x2, k, s, tables=()):
