@@ -12,7 +12,7 @@ from shiproll import basins
 
 distributed = pytest.importorskip("distributed")
 compute_mod = importlib.import_module("shiproll.basins.compute")
-dist_mod = importlib.import_module("shiproll.basins.distributed")
+dist_mod = importlib.import_module("shiproll.stores.cluster")
 
 SOFT = sr.RollModel.from_capsize_angle(1.0, 1.2, zeta=0.1)
 WAVE = sr.HarmonicMoment(0.12, 0.9)

@@ -14,7 +14,7 @@ import pytest
 import shiproll as sr
 from shiproll import basins
 compute_mod = importlib.import_module("shiproll.basins.compute")
-from shiproll.basins.lock import StoreLock, lock_path
+from shiproll.stores.lock import StoreLock, lock_path
 
 SOFT = sr.RollModel.from_capsize_angle(1.0, 1.2, zeta=0.1)
 WAVE = sr.HarmonicMoment(0.12, 0.9)
@@ -156,7 +156,7 @@ def test_second_writer_is_refused_and_a_stale_lock_taken_over(tmp_path, whole):
 
 def test_second_writer_in_another_process_is_refused(tmp_path):
     store = tmp_path / "b.zarr"
-    code = ("import sys, time; from shiproll.basins.lock import StoreLock\n"
+    code = ("import sys, time; from shiproll.stores.lock import StoreLock\n"
             "with StoreLock(sys.argv[1]):\n    print('locked', flush=True); time.sleep(30)\n")
     env = {**os.environ, "PYTHONPATH": str(Path(sr.__file__).parents[1])}
     holder = subprocess.Popen([sys.executable, "-c", code, str(store)], stdout=subprocess.PIPE, text=True, env=env)

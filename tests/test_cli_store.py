@@ -71,7 +71,7 @@ def test_erosion_twice_resumes(tmp_path):
 def test_unreachable_scheduler_on_the_command_line(tmp_path, monkeypatch):
     import importlib
 
-    monkeypatch.setattr(importlib.import_module("shiproll.basins.distributed"), "CONNECT_TIMEOUT", 1.0)
+    monkeypatch.setattr(importlib.import_module("shiproll.stores.cluster"), "CONNECT_TIMEOUT", 1.0)
     r = _run("basins", TANK, *BASINS, "--scheduler", "tcp://127.0.0.1:1", "-o", tmp_path / "b.zarr")
     assert r.exit_code == 2 and "cannot reach the dask scheduler" in _text(r) and "Traceback" not in r.output
 

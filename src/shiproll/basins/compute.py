@@ -29,7 +29,7 @@ from ..status import BUDGET
 from ..status import DONE as END
 from . import attractors as at
 from . import merge
-from .distributed import check_scheduler, connect
+from ..stores.cluster import check_scheduler, connect
 from .grid import make_grid, reference_safe, seed_cells
 from .tiles import DIMS, MemorySink, TileSpec, run_tiles
 

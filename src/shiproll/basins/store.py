@@ -29,13 +29,13 @@ import numpy as np
 
 from .._validation import ShiprollWarning
 from .._metadata import attrs
-from .lock import StoreLock
+from ..stores.digest import DIGEST_BYTES, tile_digest  # noqa: F401  (re-exported for the seaway)
+from ..stores.lock import StoreLock
 from .tiles import CELL_VARS, DIMS, FINAL_VARS, TAIL, TAIL_VARS
 
 FORMAT = 3
 CELL_NAMES = tuple(CELL_VARS) + TAIL_VARS
 FINAL_NAMES = tuple(FINAL_VARS)
-DIGEST_BYTES = 16
 _PER_TILE = ("tile_done", "tile_digest", "final_digest")
 _FIXED = ("initial_angle", "initial_velocity", "tail", "tile_done", "tile_digest", "final_digest")
 
@@ -72,20 +72,6 @@ def _chunk_encoder(metadata):
                                 blocksize=int(c.blocksize or 0))
         return lambda v: bytes(blosc.encode(little(v)))
     return None
-
-
-def tile_digest(k: int, arrays: dict, names) -> np.ndarray:
-    """SHA-256 digest (its first 16 bytes) of tile ``k``'s arrays ``names`` (name, dtype, shape and bytes).
-
-    SHA-256 rather than BLAKE2b: processors with the SHA extensions hash about twice as fast.
-    """
-    h = hashlib.sha256()
-    h.update(f"tile {k}".encode())
-    for n in names:
-        a = np.ascontiguousarray(arrays[n])
-        h.update(f"{n} {a.dtype.str} {a.shape}".encode())
-        h.update(a.reshape(-1).view(np.uint8))          # the bytes of tobytes(), without the copy
-    return np.frombuffer(h.digest()[:DIGEST_BYTES], np.uint8)
 
 
 def _short(exc: Exception) -> str:

@@ -5,7 +5,7 @@ the seeds; its per-cell results depend only on the cell, so tiles may run in any
 machine. Finished tiles go to a sink: memory, or a Zarr store (:mod:`.store`) where each tile is
 written (with its digest and ``tile_done`` flag) as soon as it finishes, so a killed run resumes where
 it stopped. Local runs use all cores through the kernel; ``scheduler=`` sends the same tile function
-to a ``dask.distributed`` cluster (:mod:`.distributed`) with a bounded number of tiles in flight.
+to a ``dask.distributed`` cluster (:mod:`shiproll.stores.cluster`) with a bounded number of tiles in flight.
 """
 
 from __future__ import annotations
@@ -163,7 +163,7 @@ def run_tiles(spec, sink, *, scheduler=None, progress=False, callback=None, on_t
                     raw = integrate_tile(spec, k)
                 finished(k, tile_arrays(*raw))
         else:
-            from .distributed import run_on_cluster
+            from ..stores.cluster import run_on_cluster
 
             run_on_cluster(spec, todo, scheduler, finished, compute_tile)
     finally:

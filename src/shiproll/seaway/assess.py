@@ -3,7 +3,7 @@
 Each sea state with a non-zero probability is one task: :func:`shiproll.seaway.run` of its
 realisations (seeded by the cell, so a task gives the same arrays wherever and whenever it runs).
 Tasks run here one after the other, or on a ``dask.distributed`` cluster through
-:func:`shiproll.basins.distributed.run_on_cluster` (lost workers' tasks are resubmitted); with
+:func:`shiproll.stores.cluster.run_on_cluster` (lost workers' tasks are resubmitted); with
 ``store=`` every finished cell is written to a :class:`~.store.CellStore` and a rerun computes only
 the cells missing or damaged there.
 """
@@ -111,7 +111,7 @@ def assess(ship, diagram: ScatterDiagram, *, exposure, realisations, seed=0, win
     >>> ds.long_term_probability.dims
     ('angle',)
     """
-    from ..basins.distributed import check_scheduler, run_on_cluster
+    from ..stores.cluster import check_scheduler, run_on_cluster
 
     if not isinstance(diagram, ScatterDiagram):
         raise TypeError(f"diagram must be a shiproll.seaway.ScatterDiagram, got {type(diagram).__name__}")

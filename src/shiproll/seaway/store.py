@@ -6,7 +6,7 @@ per cell a BLAKE2b ``cell_digest`` of its arrays (:func:`shiproll.basins.store.t
 whose data match is done, any other is computed again. The realisations of a cell are deterministic
 (seeded by the cell), so a run killed and resumed ends bit-identical to one never interrupted. The
 settings are kept in the group attributes; a store made for other settings is refused. One run at a
-time writes a store (:class:`shiproll.basins.lock.StoreLock`).
+time writes a store (:class:`shiproll.stores.lock.StoreLock`).
 """
 
 from __future__ import annotations
@@ -18,8 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from .._metadata import attrs
-from ..basins.lock import StoreLock
-from ..basins.store import DIGEST_BYTES, tile_digest
+from ..stores.lock import StoreLock
+from ..stores.digest import DIGEST_BYTES, tile_digest
 
 #: name -> (dtype, fill, has an angle axis, metadata row)
 CELL_ARRAYS = {

@@ -1,4 +1,4 @@
-"""Basin tiles on a ``dask.distributed`` cluster, surviving lost workers and restarts.
+"""Tasks on a ``dask.distributed`` cluster (basin tiles, seaway realisations), surviving lost workers and restarts.
 
 Every task carries its whole tile specification (a few kB: the packed system, the grid axes and the
 attractor table), so no data lives only on one worker: a task whose worker dies is simply run again,
