@@ -292,3 +292,10 @@ def test_gravity_is_written_once():
     assert not own, f"modules with a gravity of their own (use shiproll.constants.G): {own}"
     assert G == 9.81
     assert re.search(r"\bg\s*=\s*" + pattern.pattern, "def f(x, g=9.80665):") and not pattern.search("19.81")
+
+
+def test_every_package_says_what_lives_where():
+    """A "For developers" paragraph in each package's __init__."""
+    missing = [name for name, path in MODULES.items() if path.name == "__init__.py" and name != "shiproll"
+               and "For developers" not in (ast.get_docstring(ast.parse(path.read_text())) or "")]
+    assert not missing, f"packages without a 'For developers' paragraph: {missing}"

@@ -4,6 +4,13 @@ Spectrum and Morlet scalogram, phase portrait, amplitude-velocity diagram, strob
 state, and impacts against a barrier found in a measured angle record. Every function takes plain arrays
 (times in s, angles in rad) and returns an :class:`xarray.Dataset` (or a small result object) whose
 variables carry ``long_name`` and ``units``. Nothing here imports matplotlib.
+
+For developers
+--------------
+One module a kind of analysis: :mod:`.spectral` (spectrum, scalogram), :mod:`.portraits` (phase portrait,
+amplitude-velocity diagram, stroboscopic section), :mod:`.steady` (steady state of a record), :mod:`.impacts`
+(impacts found in a measured angle) and :mod:`.wavelet`. They depend on the description layer only; the
+Lyapunov exponent is loaded from the ensemble on first use, so a record analysis never compiles the engine.
 """
 
 from .impacts import detect_impacts, impact_map, impacts_per_period

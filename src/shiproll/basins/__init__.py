@@ -5,6 +5,13 @@ with the ensemble engine, locally on all cores or on a ``dask.distributed`` clus
 a resumable Zarr store; ``integrity`` measures the safe basin (GIM, LIM, integrity factor);
 ``erosion`` sweeps the excitation amplitude; ``entropy`` is the basin entropy of Daza et al. (2016);
 ``bifurcation`` sweeps a parameter up and down with the state carried over; :mod:`shiproll.plotting.basins` draws them.
+
+For developers
+--------------
+:mod:`.grid` and :mod:`.tiles` split a map into tiles and run them (locally or through
+:mod:`shiproll.stores.cluster`), :mod:`.store` keeps them in a Zarr store with the lock and digests of
+:mod:`shiproll.stores`, :mod:`.attractors` and :mod:`.merge` label the outcomes, :mod:`.sweep` scales an
+excitation for erosion and bifurcation.
 """
 
 from .bifurcation import bifurcation

@@ -5,6 +5,15 @@ in s; frequencies in rad/s unless named Hz. Ranges read ``start:stop:count`` or 
 everywhere (:func:`shiproll.cli._common.parse_range`). Each module holds the commands of one
 capability and a ``register(app)``; a module that fails to import is an error, never a missing command.
 Command modules import only typer and rich at import time; the work is imported inside each command.
+
+For developers
+--------------
+One module a capability, each with its commands and a ``register(app)``: :mod:`.run` (simulate, demo, tank),
+:mod:`.records`, :mod:`.identify`, :mod:`.resonance`, :mod:`.global_dynamics` (basins, erosion),
+:mod:`.hull`, :mod:`.seaway`, :mod:`.sgisc`, :mod:`.tank_study`. What they share (the console, one-sentence
+errors, ranges, the hull loader's options, saving figures) is in :mod:`._common`; plots are drawn by
+:mod:`shiproll.plotting`, scenario files written by :mod:`shiproll.scenario`. Nothing below imports the command
+line.
 """
 
 from __future__ import annotations

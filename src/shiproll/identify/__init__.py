@@ -16,6 +16,13 @@
 
 Every result carries ``params``, ``stderr``, ``covar``, ``correl``, ``chisqr``, ``redchi``, ``aic``, ``bic``,
 ``success``, ``message`` and ``report()`` (:class:`FitResult`). Angles in rad, times in s.
+
+For developers
+--------------
+One module a test: :mod:`.decay` (with :mod:`.decay_start`, :mod:`.decay_window`, :mod:`.decay_local`),
+:mod:`.forced_roll`, :mod:`.waves`, :mod:`.restoring`, :mod:`.restitution_law`, :mod:`.comparison`; the fit
+results in :mod:`.fitresult`; synthetic records for tests and examples in :mod:`.synthetic`; the scenario a
+fit writes in :mod:`.scenario_out`. The simulation fits run the compiled engine through :mod:`._simfit`.
 """
 
 import importlib

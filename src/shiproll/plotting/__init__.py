@@ -14,6 +14,12 @@ Every function takes ``ax=`` (a new figure is made when None) and returns the fi
 * :mod:`.hull` — a hull's roll model: ``gz_curve``, ``radiation``, ``damping_components``;
 * :mod:`.seakeeping` — coupled seakeeping: ``rao_comparison``, predicted against measured RAOs;
 * :mod:`.tank_study` — the tank consistency study: ``outcome_map``, ``band_chart``, ``restoring_shapes``.
+
+For developers
+--------------
+Every figure of the package is drawn here and nowhere else (a test enforces it): a new capability adds one
+module with functions that take its results and return a figure, using :mod:`._axes` for the figure, the
+angle scaling and the labels. The command line only selects the backend and saves.
 """
 
 from . import basins, hull, parametric, records, resonance, seakeeping, seaway, sgisc, simulation, tank_study

@@ -21,6 +21,12 @@ Sweeps and identification that run the simulator build on these:
 * :func:`integrator_order_study` (:mod:`~shiproll.resonance.convergence`): Stern time-step study of the
   package's own integrator;
 * plots in :mod:`shiproll.plotting.resonance` (matplotlib imported there, inside the functions).
+
+For developers
+--------------
+:mod:`.harmonic` holds the signal primitives, :mod:`.sweep` and :mod:`._steady` the sweep on the package's own
+model, :mod:`.branches` hysteresis and the backbone, :mod:`.balance` the harmonic balance, :mod:`.records` and
+:mod:`.identify` the records of other solvers and tanks, :mod:`.convergence` the time-step study.
 """
 
 from .harmonic import (

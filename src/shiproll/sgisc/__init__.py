@@ -29,6 +29,14 @@ in one line. Where the guideline's rule itself was not found the report says whi
 
 Where the guidelines' own items were not found, the IS Code weather criterion stands in for dead-ship level 1
 and the seaway statistics of :mod:`shiproll.seaway` give dead-ship level 2.
+
+For developers
+--------------
+One module a level: :mod:`.parametric_level1`, :mod:`.parametric_level2` (check 1), :mod:`.parametric_check2`,
+:mod:`.weather` (dead ship level 1, the IS Code weather criterion), :mod:`.dead_ship_level2`; :mod:`.assess`
+runs them in order. The Mathieu chart of a wave case is :mod:`.mathieu_case`, on the encounter step of
+:mod:`shiproll.parametric.encounter`; the standard the user supplies is :mod:`.standard`, what the sources gave
+:mod:`.guideline`, a result and its outcome words :mod:`.result`, the wave cases :mod:`.wave_cases`.
 """
 
 from .guideline import FOUND, NOT_FOUND

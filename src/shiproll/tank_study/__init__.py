@@ -6,6 +6,13 @@ envelopes and the barrier cases. It holds the paper's coefficients fixed (:mod:`
 excitation level and mean to each free envelope (:mod:`.envelope`), and predicts the barrier cases as outcome
 maps over the excitation level computed with the ensemble kernel (:mod:`.maps`), with the uncertainty of each
 assumption (:mod:`.bands`) and a qualitative comparison with what the paper reports (:mod:`.study`).
+
+For developers
+--------------
+:mod:`.paper` holds the paper's coefficients and variants, :mod:`.families` the excitation families and the
+readings of ``h``, :mod:`.envelope` the calibration, :mod:`.maps` the outcome maps from the ensemble,
+:mod:`.bands` the uncertainty bands, :mod:`.study` the whole study with its report; plots in
+:mod:`shiproll.plotting.tank_study`, the command in :mod:`shiproll.cli.tank_study`.
 """
 
 from .paper import paper_model, restoring_shape

@@ -6,6 +6,12 @@ the regression of Kawahara, Maekawa & Ikeda (2009); ``split_damping`` separates 
 
 Conventions: radians, SI units; ``OG`` inside the formulas is the depth of G below the waterline (``d - KG``),
 the sign each published formula needs is applied in its module.
+
+For developers
+--------------
+One module a component: :mod:`.friction`, :mod:`.eddy` (with the cylinder data of :mod:`.cylinders`),
+:mod:`.lift`, :mod:`.wave` and :mod:`.wave_strip`, :mod:`.bilge_keel`; :mod:`.method` sums them over the
+hull's sections (:mod:`.sections`, the hull's own stations), :mod:`.simplified` is the regression.
 """
 
 from ..sections import Sections, read_sections
