@@ -62,7 +62,7 @@ def run(hull=None, hull_model=None, *, realisations=20, exposure=3600.0):
     model = hull_model.model
     own = WaveCases([L], [L / 60.0], [1.0], source="the ship's own wave (illustrative, not the guideline's)")
     out = {}
-    out["level1"] = parametric_level1(hull, kg=KG, wave_height=0.0167 * L, speed=15.5 * KNOT)
+    out["level1"] = parametric_level1(hull, kg=KG, wave_height=0.0167 * L, service_speed=15.5 * KNOT)
     out["check1"] = parametric_level2_check1(hull, kg=KG, cases=own, service_speed=17.0 * KNOT, zeta=hull_model,
                                              n_crests=16, r_pr0=0.06)   # the damping at each speed
     out["check2"] = parametric_level2_check2(hull, kg=KG, model=hull_model, cases=own, service_speed=17.0 * KNOT,

@@ -33,7 +33,7 @@ def test_the_readme_prints_parametric_level1_and_dead_ship_level1_as_computed():
 
     hull = k.ship()
     block = _readme_block()
-    level1 = parametric_level1(hull, kg=k.KG, wave_height=0.0167 * k.L, speed=15.5 * k.KNOT)
+    level1 = parametric_level1(hull, kg=k.KG, wave_height=0.0167 * k.L, service_speed=15.5 * k.KNOT)
     import math
 
     dead1 = dead_ship_level1(hull, kg=k.KG, lateral_area=k.AREA, area_centre_height=k.CENTRE,

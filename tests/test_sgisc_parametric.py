@@ -58,7 +58,7 @@ def test_level1_of_a_box_is_its_closed_form(box):
 
 
 def test_level1_reports_every_step_and_what_was_not_found(box):
-    res = parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, speed=3.0)
+    res = parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, service_speed=3.0)
     text = res.report()
     assert res.outcome == "undetermined" and res.passed is None
     for key in ("GM_C (calm water)", "Delta GM1 = (GM_max - GM_min) / 2", "Delta GM1 / GM_C", "R_PR"):
@@ -154,7 +154,7 @@ def kvlcc2():
 
 
 def test_kvlcc2_level1_regression(kvlcc2):
-    res = parametric_level1(kvlcc2, kg=18.6, wave_height=0.0167 * 320.0, speed=15.5 * KNOT, n_crests=16)
+    res = parametric_level1(kvlcc2, kg=18.6, wave_height=0.0167 * 320.0, service_speed=15.5 * KNOT, n_crests=16)
     ds = res.dataset
     assert float(ds.gm) == pytest.approx(5.6694, abs=5e-4)         # the loading condition's 5.73 m
     assert float(ds.gm_wave_min) == pytest.approx(5.5119, abs=5e-4)
@@ -213,7 +213,7 @@ def test_assessment_runs_level2_only_where_level1_does_not_clear(box):
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    (dict(speed=-1.0), "speed must be zero or positive"),
+    (dict(service_speed=-1.0), "service_speed must be zero or positive"),
     (dict(wave_length=0.0), "wave_length must be positive"),
     (dict(r_pr=-0.1), "r_pr must be positive"),
     (dict(n_crests=2), "n_crests"),
@@ -259,3 +259,12 @@ def test_wave_cases_read_from_csv(tmp_path):
     (tmp_path / "bad.csv").write_text("length,height,weight\n100,2,1\n")
     with pytest.raises(ValueError, match="lacks the column"):
         WaveCases.from_csv(tmp_path / "bad.csv")
+
+
+def test_level1_takes_service_speed_like_checks_1_and_2(box):
+    res = parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, service_speed=3.0)
+    with pytest.warns(DeprecationWarning, match=r"parametric_level1\(speed=\) is now service_speed="):
+        old = parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, speed=3.0)
+    assert float(old.dataset.service_speed) == float(res.dataset.service_speed) == 3.0
+    with pytest.raises(TypeError, match="give service_speed= only"):
+        parametric_level1(box, kg=KG, wave_height=H, draught=T, n_crests=4, speed=3.0, service_speed=3.0)

@@ -86,7 +86,7 @@ def assess_parametric_roll(hull, *, kg, service_speed, wave_height=None, zeta=No
                                std and std.has("check2_roll_limit") and math.radians(
                                    std.scalar("check2_roll_limit", "value_deg")))
     out = Assessment(standard=std)
-    l1 = parametric_level1(hull, kg=kg, wave_height=wave_height, wave_length=wave_length, speed=service_speed,
+    l1 = parametric_level1(hull, kg=kg, wave_height=wave_height, wave_length=wave_length, service_speed=service_speed,
                            r_pr=r_pr, draught=draught, n_crests=n_crests, rho=rho)
     out.results.append(l1)
     if l1.outcome != NOT_VULNERABLE or always_level2:

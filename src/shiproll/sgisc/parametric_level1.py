@@ -48,8 +48,8 @@ def delta_gm(gm_wave):
     return hi, lo, 0.5 * (hi - lo)
 
 
-def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_pr=None, draught=None,
-                      n_crests=16, rho=1025.0, free_trim=True):
+def parametric_level1(hull, *, kg, wave_height, wave_length=None, service_speed=None, r_pr=None, draught=None,
+                      n_crests=16, rho=1025.0, free_trim=True, speed=None):
     """Level 1 vulnerability check of parametric roll, with every step reported.
 
     Parameters
@@ -62,8 +62,11 @@ def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_
         Wave height ``H`` [m] (the guideline's value was not found: give it).
     wave_length : float, optional
         Wave length [m]; default the ship length ``L``.
+    service_speed : float, optional
+        Service speed [m/s], >= 0, reported (the guideline's speed condition was not found); the name checks 1
+        and 2 use.
     speed : float, optional
-        Service speed [m/s], >= 0, reported (the guideline's speed condition was not found).
+        The old name of ``service_speed``, deprecated (it warns).
     r_pr : float, optional
         The standard ``R_PR`` [1]; without it the verdict is undetermined.
     draught : float, optional
@@ -96,7 +99,15 @@ def parametric_level1(hull, *, kg, wave_height, wave_length=None, speed=None, r_
     L = positive_float("ship length", hull.length)
     lam = L if wave_length is None else positive_float("wave_length", wave_length)
     H = nonnegative_float("wave_height", wave_height)
-    U = None if speed is None else nonnegative_float("speed", speed)
+    if speed is not None:
+        import warnings
+
+        if service_speed is not None:
+            raise TypeError("give service_speed= only (speed= is its old name)")
+        warnings.warn("parametric_level1(speed=) is now service_speed=, the name of checks 1 and 2", DeprecationWarning,
+                      stacklevel=2)
+        service_speed = speed
+    U = None if service_speed is None else nonnegative_float("service_speed", service_speed)
     rpr = None if r_pr is None else positive_float("r_pr", r_pr)
     n = count("n_crests", n_crests, minimum=4)
     xc = crest_positions(hull, lam, n)
