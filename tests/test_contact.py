@@ -12,7 +12,8 @@ from numba import njit
 
 import shiproll as sr
 from shiproll.engine.pack import pack_system
-from shiproll.engine.physics import B3, C1, MF, NPOLY, OPOLY, QA, acceleration, excitation
+from shiproll.engine.contact import scan_release
+from shiproll.engine.physics import B3, C1, FRATE, MF, NPOLY, OPOLY, QA, acceleration, excitation
 from shiproll.ensemble import kernel as kn
 
 MEASURED_LAW = sr.ExponentialRestitution(-0.209, -0.0296)  # the tank's fit (SPEC 5)
@@ -172,3 +173,34 @@ def test_the_kernels_inlined_acceleration_is_the_physics_bit_for_bit():
     inline = _kernel_acceleration(xi, x, v, s, p, c)
     physics = np.array([acceleration(t[i], x[i], v[i], s[i], p) for i in range(n)])
     np.testing.assert_array_equal(inline, physics)
+
+
+@njit(cache=True)
+def _scan(p, phi, at_barrier, t, t_end, dt):
+    return scan_release(p, phi, at_barrier, t, t_end, dt, 1 << 40)
+
+
+@pytest.mark.parametrize("at_barrier", [False, True])
+def test_the_release_scan_stretched_by_the_force_rate_finds_the_release_of_fixed_sub_steps(at_barrier):
+    """A stick under two wave terms: the scan that steps over the time the force needs to reach the band
+    (``FRATE``) ends where a scan with every sub-step of 1/128 period ends, in far fewer sub-steps."""
+    model = sr.RollModel(1.0, zeta=0.1, coulomb=0.9)
+    exc = sr.HarmonicMoment(0.6, 1.3, 0.2) + sr.HarmonicMoment(0.45, 2.9, 1.0)
+    p = pack_system(model, exc, sr.Barrier(0.0, 0.5))
+    assert p[FRATE] == pytest.approx(0.6 * 1.3 + 0.45 * 2.9)
+    fixed = p.copy()
+    fixed[FRATE] = np.inf  # no bound: every sub-step is p[STUCKDT]
+    for t0 in np.linspace(0.0, 10.0, 23):
+        d_ref, t_ref, n_ref = _scan(fixed, 0.0, at_barrier, t0, 60.0, np.inf)
+        d, t_rel, n = _scan(p, 0.0, at_barrier, t0, 60.0, np.inf)
+        assert d == d_ref != 0.0
+        assert t_rel == pytest.approx(t_ref, abs=1e-13)
+        assert n <= n_ref
+        # the released force is on the leaving side, the force before it inside the band
+        assert d * (excitation(t_rel, p) - 0.0) - 0.9 > 0.0
+    # a stick that outlasts the scan: the whole span in a handful of sub-steps
+    weak = pack_system(model, sr.HarmonicMoment(0.3, 1.3, 0.2), None)
+    d, t_stop, n = _scan(weak, 0.0, False, 0.0, 600.0, np.inf)
+    d_ref, t_ref, n_ref = _scan(np.where(np.arange(weak.size) == FRATE, np.inf, weak), 0.0, False, 0.0, 600.0, np.inf)
+    assert d == d_ref == 0.0 and t_stop == t_ref == 600.0
+    assert n_ref > 10_000 and n < n_ref / 20

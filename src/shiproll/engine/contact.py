@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .physics import HASBAR, LAW, MF, PHIB, SCATTER, STUCKDT, free_force, next_breakpoint, restitution
+from .physics import FRATE, HASBAR, LAW, MF, PHIB, SCATTER, STUCKDT, free_force, next_breakpoint, restitution
 
 _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -123,14 +123,27 @@ def scan_release(p, phi, at_barrier, t, t_end, dt, max_substeps):
 
     Sub-steps are at most ``dt`` (and ``p[STUCKDT]``) and never pass a breakpoint of a tabulated
     excitation; the first sub-step at whose end :func:`rest_direction` says "leave" is searched by
-    :func:`release_time`. Returns ``(direction, t_stop, substeps)``: direction +1/-1 and the release
+    :func:`release_time`. Where the excitation's rate is bounded (``p[FRATE]``: harmonic terms only),
+    a sub-step is stretched to the time the free force needs, at that rate, to leave the friction band
+    from its value at the sub-step's start: no release can lie inside such a sub-step, so the scan
+    misses nothing the fixed sub-steps would find and skips the quiet part of a long stick.
+    Returns ``(direction, t_stop, substeps)``: direction +1/-1 and the release
     time, or 0 and the time reached (``t_end``, or earlier when ``max_substeps`` ran out).
     """
     mf = p[MF]
     dt = min(dt, p[STUCKDT])
+    rate = p[FRATE]
+    bounded = rate < np.inf
+    f = free_force(t, phi, p) if bounded else 0.0
     n = 0
     while t < t_end and n < max_substeps:
-        tn = min(t + dt, next_breakpoint(t, p), t_end)
+        step = dt
+        if bounded:
+            margin = mf - f if at_barrier else min(mf - f, mf + f)
+            if margin > 0.0:
+                # the band cannot be left sooner than margin / rate (0.999: round-off of f)
+                step = np.inf if rate == 0.0 else max(dt, 0.999 * margin / rate)
+        tn = min(t + step, next_breakpoint(t, p), t_end)
         n += 1
         f = free_force(tn, phi, p)
         up = f - mf > 0.0

@@ -77,6 +77,14 @@ def excitation_arrays(excitation, model):
     return harm, tables, stuck_dt
 
 
+def force_rate(harm, tables, excitation, model) -> float:
+    """A bound of ``|d xi / dt|`` [1/s^3] of the excitation at a fixed angle: ``sum |a w|`` over its harmonic
+    rows ``(a, w, phase)``; inf where a table or a restoring modulation is present (no bound is kept for them)."""
+    if tables or modulation_arrays(excitation, model) is not None:
+        return math.inf
+    return float(np.sum(np.abs(harm[:, 0] * harm[:, 1]))) if harm.size else 0.0
+
+
 def _law_parts(barrier, random):
     """Header and table of a barrier (anything with ``angle`` and ``restitution``) or of a bare law."""
     if barrier is None:
@@ -130,6 +138,7 @@ def pack_system(model=None, excitation=None, barrier=None, random=True):
     harm, tables, stuck_dt = excitation_arrays(excitation, model)
     head[ph.NHARM] = harm.shape[0]
     head[ph.STUCKDT] = stuck_dt
+    head[ph.FRATE] = force_rate(harm, tables, excitation, model)
     blocks.append((ph.OHARM, harm))
     h, b = _modulation_parts(modulation_arrays(excitation, model))
     head.update(h)

@@ -23,6 +23,9 @@ A system is packed by :func:`shiproll.engine.pack.pack_system` into ONE contiguo
 ``STUCKDT``         sub-step [s] of the release scan while at rest (1/128 of the shortest harmonic
                     period, the modulation's highest harmonic included; inf without harmonics: tables
                     are scanned breakpoint by breakpoint)
+``FRATE``           a bound of ``|d xi / dt|`` [1/s^3]: ``sum |a w|`` over the harmonic rows (inf with a
+                    table or a restoring modulation); the release scan at rest steps over the time the
+                    force needs to reach the friction band at that rate
 ``NMOD, OMOD``      restoring modulation (parametric excitation): ``K`` harmonics (0: none) and the block
                     ``(w [rad/s], n, m[0, 1], ..., m[0, K], m[1, 1], ..., m[n-1, K])``, each ``m[j, k]``
                     a pair ``(P_kj, Q_kj)`` [1/s^2 / rad^j], meaning (see :func:`modulation`)
@@ -40,7 +43,7 @@ import numpy as np
 from numba import njit
 
 (C1, QA, B3, MF, RKIND, RSCALE, YL, SL, YR, SR, HASBAR, PHIB, LAW, LP0, LP1, SCATTER, SEED,
- NPOLY, OPOLY, NSEG, OX, OC, NHARM, OHARM, NTAB, OTAB, NBTAB, OBTAB, STUCKDT, NMOD, OMOD) = range(31)
+ NPOLY, OPOLY, NSEG, OX, OC, NHARM, OHARM, NTAB, OTAB, NBTAB, OBTAB, STUCKDT, NMOD, OMOD, FRATE) = range(32)
 HEADER = 32
 
 _JIT = dict(cache=True, nogil=True, fastmath={"contract"})  # as the ensemble kernel: the same bits everywhere
