@@ -173,3 +173,41 @@ def test_chronological_puts_the_ring_in_sample_order(shape, dtype):
         for col, j in enumerate(range(samples[i] - nrec + 1, samples[i] + 1)):
             want = np.full(shape[2:], np.nan) if j < 0 else ring[i, j % nrec]
             np.testing.assert_array_equal(got[i, col], want)
+
+
+def _realisations(n, seed):
+    """``n`` systems of one ship that differ in their excitation only (three random wave terms each), a barrier
+    on most of them and dry friction: what a block of sea realisations holds."""
+    m = sr.RollModel.from_capsize_angle(0.8, math.radians(40), zeta=0.05, quadratic_damping=0.1, coulomb=0.02)
+    rng = np.random.default_rng(seed)
+    items = []
+    for k in range(n):
+        a, w, ph = rng.uniform(0.05, 0.3, 3), rng.uniform(0.5, 1.2, 3), rng.uniform(0.0, 6.0, 3)
+        exc = sr.HarmonicMoment(a[0], w[0], ph[0]) + sr.HarmonicMoment(a[1], w[1], ph[1]) + sr.HarmonicMoment(
+            a[2], w[2], ph[2])
+        items.append((m, exc, sr.Barrier(math.radians(-15), 0.6) if k % 50 < 40 else None))
+    return items, np.column_stack([rng.uniform(-0.2, 0.3, n), rng.uniform(-0.2, 0.2, n)])
+
+
+def test_realisations_share_blocks_and_give_the_bits_of_a_block_each():
+    """Systems that differ in their excitation only run in shared blocks, each lane with its own excitation;
+    every output equals, bit for bit, the run with one block per system."""
+    from shiproll.ensemble import driver, systems
+
+    items, y0 = _realisations(150, 3)
+    S = systems.pack_systems(items, period=2.0, steps_per_period=16)
+    idx = np.arange(len(items))
+    _, c_sys, lo, hi = systems.chunks(idx, S.info, 2, S.P)
+    # barrier and free systems do not share; at most half of each group per block on two threads
+    assert len(c_sys) < 10 and (hi - lo).max() == 40
+    assert len(systems.chunks(idx, S.info, 2)[1]) == 150  # without the packed rows: a block each
+    shared = driver.integrate(S, y0, idx, periods=60, nrec=61)
+    alone = {}
+    for k in range(0, 150, 7):  # each alone in a run of its own
+        r = driver.integrate(systems.pack_systems([items[k]], period=2.0, steps_per_period=16), y0[k:k + 1],
+                             periods=60, nrec=61)
+        alone[k] = r
+    for k, r in alone.items():
+        for name in ("status", "samples", "stop_time", "ring", "impacts", "stick_time", "chatter", "period"):
+            assert np.array_equal(shared[name][k], r[name][0], equal_nan=True), (k, name)
+    assert shared["impacts"].sum() > 100 and (shared["stick_time"] > 0).any()

@@ -52,7 +52,18 @@ _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 @njit(**_INNER)
 def _bracket(p, start, n, x):
-    """Index i with p[start + i] <= x < p[start + i + 1], for 0 <= i <= n - 2 (binary search)."""
+    """Index i with p[start + i] <= x < p[start + i + 1], for 0 <= i <= n - 2.
+
+    The index a uniform spacing would give is tried first (the only one for an evenly spaced table, such
+    as a roll moment tabulated on the RK4 grid: one test instead of a search); otherwise a binary search.
+    Both return the one index that brackets ``x``, so the result does not depend on which found it.
+    """
+    x0 = p[start]
+    span = p[start + n - 1] - x0
+    if span > 0.0:
+        g = int(min(max((x - x0) / span * (n - 1), 0.0), n - 2.0))
+        if p[start + g] <= x < p[start + g + 1]:
+            return g
     lo = 0
     hi = n - 1
     while hi - lo > 1:

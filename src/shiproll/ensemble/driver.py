@@ -53,9 +53,10 @@ def integrate(systems, y0, sys_index=None, *, periods, nrec, qmax=8, reps=2, rec
     args = (out["status"], out["samples"], out["stop_time"], out["attractor"], out["period"],
             out["convergence_time"], out["ring"], out["impacts"], out["stick_time"], out["chatter"])
     if method == "rk4":
-        order, c_sys, c_lo, c_hi = chunks(sys_index, systems.info, numba.get_num_threads())
+        order, c_sys, c_lo, c_hi = chunks(sys_index, systems.info, numba.get_num_threads(), systems.P)
         with numba.parallel_chunksize(1):
-            kn.run_lockstep(systems.P, systems.info, c_sys, c_lo, c_hi, order, y0, iset, fset, *att, *args)
+            kn.run_lockstep(systems.P, systems.info, c_sys, c_lo, c_hi, order, sys_index, y0, iset, fset, *att,
+                            *args)
     elif method == "adaptive":
         from .adaptive import run_adaptive
 

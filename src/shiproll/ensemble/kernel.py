@@ -16,6 +16,11 @@ summed per lane in the Horner order of :func:`~shiproll.engine.physics.modulatio
 the engine's bits. Such systems run separately compiled variants of the lane loop (polynomial restoring
 inline up to degree 9), so the loop of an unmodulated system is the one it was.
 
+A block may also hold systems that differ in their excitation only (sea realisations, one trajectory
+each; :func:`shiproll.ensemble.systems.chunks` groups them): each lane then evaluates its own
+excitation at the midpoint and the end of the step, and its events use its own system, so a trajectory
+computes the same bits as in a block of its own.
+
 For a periodic excitation the step times are taken modulo the period, so every trajectory sees the
 same sequence of excitation values whenever it starts: a lane that finishes (capsize, a known
 attractor, a detected period) is refilled with the next trajectory of its chunk at the next period
@@ -92,7 +97,9 @@ def _step_lanes(S, W, poly, mod, c, mm, me, nm, p, h, xm, xe, thr_on, hb, phib, 
     The stages run as separate loops over the lanes (stage velocities and accelerations kept in the
     scratch rows ``W``): one lane's step is a long chain of dependent operations, and with the stages
     split the processor overlaps many lanes of one stage instead of being held up by that chain.
-    With ``mod`` the modulation's coefficients at the midpoint and the end are ``mm`` and ``me``."""
+    With ``mod`` the modulation's coefficients at the midpoint and the end are ``mm`` and ``me``; ``xm`` and
+    ``xe`` hold each lane's excitation at the midpoint and the end (one value for a block of one system,
+    each lane its own for a block of realisations)."""
     c0, c1, c2, c3, c4, c5, c6, c7 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
     c8 = c[8] if mod else 0.0
     c9 = c[9] if mod else 0.0
@@ -106,17 +113,17 @@ def _step_lanes(S, W, poly, mod, c, mm, me, nm, p, h, xm, xe, thr_on, hb, phib, 
     for j in range(LANES):
         v2 = v[j] + hh * a[j]
         v2s[j] = v2
-        k2s[j] = _accel(mod, xm, mm, nm, phi[j] + hh * v[j], v2, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
+        k2s[j] = _accel(mod, xm[j], mm, nm, phi[j] + hh * v[j], v2, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
                         cl, qs[j], b3, ms[j])
     for j in range(LANES):
         v3 = v[j] + hh * k2s[j]
         v3s[j] = v3
-        k3s[j] = _accel(mod, xm, mm, nm, phi[j] + hh * v2s[j], v3, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
+        k3s[j] = _accel(mod, xm[j], mm, nm, phi[j] + hh * v2s[j], v3, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
                         cl, qs[j], b3, ms[j])
     for j in range(LANES):
         v4 = v[j] + h * k3s[j]
         v4s[j] = v4
-        k4s[j] = _accel(mod, xe, me, nm, phi[j] + h * v3s[j], v4, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
+        k4s[j] = _accel(mod, xe[j], me, nm, phi[j] + h * v3s[j], v4, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p,
                         cl, qs[j], b3, ms[j])
     for j in range(LANES):
         y0 = phi[j]
@@ -124,7 +131,7 @@ def _step_lanes(S, W, poly, mod, c, mm, me, nm, p, h, xm, xe, thr_on, hb, phib, 
         k1 = a[j]
         z0 = y0 + h6 * (y1 + 2.0 * v2s[j] + 2.0 * v3s[j] + v4s[j])
         z1 = y1 + h6 * (k1 + 2.0 * k2s[j] + 2.0 * k3s[j] + k4s[j])
-        a1 = _accel(mod, xe, me, nm, z0, z1, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p, cl, qs[j], b3, ms[j])
+        a1 = _accel(mod, xe[j], me, nm, z0, z1, poly, c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, p, cl, qs[j], b3, ms[j])
         # velocity reversal: the engine's test, sign of phi' at 1/4, 1/2, 3/4 and the end of the step
         sj = s[j]
         m0 = h * k1
@@ -147,14 +154,15 @@ def _step_lanes(S, W, poly, mod, c, mm, me, nm, p, h, xm, xe, thr_on, hb, phib, 
 
 @njit(**_FAST)  # the modulation's Horner sum fused as in the engine (nothing else here multiplies)
 def _stuck_lanes(S, h, xe, mf, me, nm):
-    """Stuck lanes: flag those whose stick ends in the step (or that hold after chattering); ``me`` are
-    the coefficients of the restoring modulation at the end of the step (``nm = 0``: none)."""
+    """Stuck lanes: flag those whose stick ends in the step (or that hold after chattering); ``xe`` is each
+    lane's excitation at the end of the step, ``me`` are the coefficients of the restoring modulation there
+    (``nm = 0``: none)."""
     stk, hold, atb, gst, flag, pstk = S[ln.ST], S[ln.HOLD], S[ln.ATB], S[ln.GST], S[ln.FLAG], S[ln.PSTK]
     phi = S[ln.PHI]
     for j in range(LANES):
         if stk[j] == 0.0:
             continue
-        if hold[j] > 0.0 or rest_direction(xe - gst[j] - _horner(phi[j], me, nm), mf, atb[j] != 0.0) != 0.0:
+        if hold[j] > 0.0 or rest_direction(xe[j] - gst[j] - _horner(phi[j], me, nm), mf, atb[j] != 0.0) != 0.0:
             flag[j] = 1.0
         else:
             pstk[j] += h
@@ -217,13 +225,13 @@ def _start_lane(j, S, y, t0, p, cap_hi, cap_lo, chatter_h):
 
 
 @njit(**_JIT)
-def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts,
+def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, traj_sys, y0, iset, fset, att_off, att_pts,
                att_tol, att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring,
                chat_ring):
     sid = chunk_sys[c]
     p = P[sid]
     t0, dt, nsub = sysinfo[sid, T0], sysinfo[sid, DT], np.int64(sysinfo[sid, NSUB])
-    cap_hi, cap_lo, vscale = sysinfo[sid, CAPHI], sysinfo[sid, CAPLO], sysinfo[sid, VSCALE]
+    cap_hi, cap_lo = sysinfo[sid, CAPHI], sysinfo[sid, CAPLO]
     periodic = sysinfo[sid, PERIODIC_SYS] != 0.0
     T = nsub * dt
     n_periods, max_events = iset[rc.PERIODS], iset[rc.MAX_EVENTS]
@@ -258,6 +266,14 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
     W = np.empty((6, LANES))  # scratch rows of the lane loop's stages
     C = np.empty((2, 5))  # scratch for the interpolant of a lane's step in fixup
     traj = np.full(LANES, -1, np.int64)
+    # a block of realisations: lanes of systems that differ in their excitation only (see systems.chunks)
+    multi = False
+    for q in range(chunk_lo[c], chunk_hi[c]):
+        if traj_sys[order[q]] != sid:
+            multi = True
+    lsys = np.full(LANES, sid, np.int64)  # the system of each lane
+    XM = np.empty(LANES)  # each lane's excitation at the midpoint and the end of the step
+    XE = np.empty(LANES)
     kk = np.zeros(LANES, np.int64)
     streak = np.zeros((LANES, max(iset[rc.QMAX], 1)), np.int64)
     cand = np.zeros((LANES, 3))
@@ -271,11 +287,12 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
             while traj[j] < 0 and nxt < hi and (periodic or kp == 0):
                 i = order[nxt]
                 nxt += 1
+                lsys[j] = traj_sys[i]
                 kk[j] = 0
                 streak[j, :] = 0
                 cand[j, 0] = -1.0
                 cand[j, 1] = 0.0
-                r = _start_lane(j, S, y0[i], t0 if periodic else t0 + kp * T, p, cap_hi, cap_lo, chatter_h)
+                r = _start_lane(j, S, y0[i], t0 if periodic else t0 + kp * T, P[lsys[j]], cap_hi, cap_lo, chatter_h)
                 ring[i, 0, 0] = y0[i, 0]
                 ring[i, 0, 1] = y0[i, 1]
                 if r != st.RUNNING:
@@ -295,12 +312,24 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
             base = n if periodic else kp * nsub + n
             t = t0 + base * dt
             te = t0 + (base + 1) * dt
-            if periodic:
-                xm = xm_tab[n]
-                xe = xe_tab[n]
+            if multi:
+                for j in range(LANES):
+                    if traj[j] >= 0:
+                        XM[j] = excitation(t + 0.5 * dt, P[lsys[j]])
+                        XE[j] = excitation(te, P[lsys[j]])
+                    else:
+                        XM[j] = 0.0
+                        XE[j] = 0.0
             else:
-                xm = excitation(t + 0.5 * dt, p)
-                xe = excitation(te, p)
+                if periodic:
+                    xm = xm_tab[n]
+                    xe = xe_tab[n]
+                else:
+                    xm = excitation(t + 0.5 * dt, p)
+                    xe = excitation(te, p)
+                for j in range(LANES):
+                    XM[j] = xm
+                    XE[j] = xe
             mmv = mm
             mev = me
             if mod:
@@ -311,21 +340,21 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
                     mod_coefficients(t + 0.5 * dt, p, mm)
                     mod_coefficients(te, p, me)
                 if poly:
-                    _steps_mod_poly(S, W, coef, mmv, mev, nm, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                    _steps_mod_poly(S, W, coef, mmv, mev, nm, p, dt, XM, XE, thr_on, hb, phib, cap_hi, cap_lo)
                 else:
-                    _steps_mod_generic(S, W, coef, mmv, mev, nm, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                    _steps_mod_generic(S, W, coef, mmv, mev, nm, p, dt, XM, XE, thr_on, hb, phib, cap_hi, cap_lo)
             elif poly:
-                _steps_poly(S, W, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                _steps_poly(S, W, coef, p, dt, XM, XE, thr_on, hb, phib, cap_hi, cap_lo)
             else:
-                _steps_generic(S, W, coef, p, dt, xm, xe, thr_on, hb, phib, cap_hi, cap_lo)
+                _steps_generic(S, W, coef, p, dt, XM, XE, thr_on, hb, phib, cap_hi, cap_lo)
             if n_stuck > 0:
-                _stuck_lanes(S, dt, xe, p[MF], mev, nm)
+                _stuck_lanes(S, dt, XE, p[MF], mev, nm)
             fixed = False
             for j in range(LANES):
                 if S[ln.FLAG, j] == 0.0 or traj[j] < 0:
                     continue
                 fixed = True
-                r = ln.fixup(j, S, t, te, xe, p, cap_hi, cap_lo, chatter_h, thr_on > 0.0, max_events, C)
+                r = ln.fixup(j, S, t, te, XE[j], P[lsys[j]], cap_hi, cap_lo, chatter_h, thr_on > 0.0, max_events, C)
                 if r != st.DONE:
                     i = traj[j]
                     status[i] = r
@@ -346,7 +375,7 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
                 continue
             kk[j] += 1
             r = period_end(i, kk[j], S[ln.PHI, j], S[ln.V, j], S[ln.PIMP, j], S[ln.PSTK, j], S[ln.PCHAT, j],
-                           sid, vscale, T, iset, tol2, att_off, att_pts, att_tol, att_sys, ring, imp_ring,
+                           lsys[j], sysinfo[lsys[j], VSCALE], T, iset, tol2, att_off, att_pts, att_tol, att_sys, ring, imp_ring,
                            stk_ring, chat_ring, streak[j], cand[j], match, period, tconv)
             S[ln.PIMP, j] = 0.0
             S[ln.PSTK, j] = 0.0
@@ -362,10 +391,11 @@ def _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fs
 
 
 @njit(parallel=True, **_JIT)
-def run_lockstep(P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts, att_tol,
-                 att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring, chat_ring):
-    """Integrate every chunk of trajectories; outputs are written by trajectory index."""
+def run_lockstep(P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, traj_sys, y0, iset, fset, att_off, att_pts,
+                 att_tol, att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring, chat_ring):
+    """Integrate every chunk of trajectories; outputs are written by trajectory index, ``traj_sys`` is the
+    system of each trajectory (a chunk may hold several systems that differ in their excitation only)."""
     for c in prange(chunk_sys.shape[0]):
-        _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, y0, iset, fset, att_off, att_pts,
+        _run_chunk(c, P, sysinfo, chunk_sys, chunk_lo, chunk_hi, order, traj_sys, y0, iset, fset, att_off, att_pts,
                    att_tol, att_sys, status, nsamp, tstop, match, period, tconv, ring, imp_ring, stk_ring,
                    chat_ring)

@@ -153,8 +153,38 @@ def pack_systems(items, *, steps_per_period=None, period=None, phase=0.0, capsiz
     return Systems(np.ascontiguousarray(P), np.ascontiguousarray(np.array(info)), list(items))
 
 
-def chunks(sys_index, info, threads):
-    """Group trajectories by system into chunks for the kernel: ``(order, chunk_sys, lo, hi)``."""
+def lane_key(p):
+    """What a lane of the lockstep kernel shares with the other lanes of its block, as bytes: the model, the
+    restoring law and the barrier of a packed system ``p`` (not its excitation); None for a system with a
+    restoring modulation (its coefficients are formed once per block)."""
+    from ..engine import physics as ph
+
+    if p[ph.NMOD] != 0.0:
+        return None
+    head = [ph.C1, ph.QA, ph.B3, ph.MF, ph.RKIND, ph.RSCALE, ph.YL, ph.SL, ph.YR, ph.SR, ph.HASBAR, ph.PHIB,
+            ph.LAW, ph.LP0, ph.LP1, ph.SCATTER, ph.SEED, ph.NPOLY, ph.NSEG, ph.NBTAB]
+    parts = [p[head]]
+    if p[ph.RKIND] == 0.0:
+        o = int(p[ph.OPOLY])
+        parts.append(p[o:o + int(p[ph.NPOLY])])
+    else:
+        n = int(p[ph.NSEG])
+        parts += [p[int(p[ph.OX]):int(p[ph.OX]) + n + 1], p[int(p[ph.OC]):int(p[ph.OC]) + 4 * n]]
+    o = int(p[ph.OBTAB])
+    parts.append(p[o:o + 2 * int(p[ph.NBTAB])])
+    return np.concatenate(parts).tobytes()
+
+
+def chunks(sys_index, info, threads, P=None):
+    """Group trajectories by system into chunks for the kernel: ``(order, chunk_sys, lo, hi)``.
+
+    A periodic system's trajectories go in chunks of whole blocks (about four per thread). A system whose
+    excitation does not repeat runs one block of ``LANES`` trajectories per chunk; with ``P`` given,
+    consecutive such systems that differ in their excitation only (the same :func:`lane_key` and the
+    same row of ``info`` but the velocity scale: start, step, capsize angles) share a block, each lane with its own excitation
+    (a block of sea realisations, one trajectory each, fills its lanes instead of one lane of a block), at most
+    ``LANES`` of them and no more than spreads them over ``threads``.
+    """
     order = np.argsort(sys_index, kind="stable").astype(np.int64)
     sorted_sys = sys_index[order]
     c_sys, c_lo, c_hi = [], [], []
@@ -162,15 +192,32 @@ def chunks(sys_index, info, threads):
     starts = np.concatenate([[0], bounds])
     ends = np.concatenate([bounds, [len(order)]])
     L = kn.LANES
+    # a block of realisations holds at most as many as spread them over the threads
+    aperiodic = int(np.count_nonzero(info[sorted_sys, kn.PERIODIC_SYS] == 0))
+    fill = int(min(L, max(1, math.ceil(aperiodic / max(int(threads), 1)))))
+    open_key = None  # the block of realisations being filled: (key, chunk number)
     for a, b in zip(starts, ends):
         sid = int(sorted_sys[a])
         n = b - a
         if info[sid, kn.PERIODIC_SYS] != 0:
+            open_key = None
             size = int(np.clip(math.ceil(n / (4 * threads) / L) * L, L, 16 * L))
-        else:
-            size = L
-        for lo in range(a, b, size):
+            for lo in range(a, b, size):
+                c_sys.append(sid)
+                c_lo.append(lo)
+                c_hi.append(min(lo + size, b))
+            continue
+        key = None if P is None else lane_key(P[sid])
+        shared = np.delete(info[sid], kn.VSCALE)  # each lane measures its recurrences with its own scale
+        key = None if key is None else (key, shared.tobytes())
+        lo = a
+        if key is not None and open_key is not None and open_key[0] == key and c_hi[-1] - c_lo[-1] < fill:
+            take = min(fill - (c_hi[-1] - c_lo[-1]), b - a)
+            c_hi[-1] += take
+            lo = a + take
+        for start in range(lo, b, L):
             c_sys.append(sid)
-            c_lo.append(lo)
-            c_hi.append(min(lo + size, b))
+            c_lo.append(start)
+            c_hi.append(min(start + L, b))
+        open_key = (key, len(c_sys) - 1) if key is not None else None
     return order, np.array(c_sys, np.int64), np.array(c_lo, np.int64), np.array(c_hi, np.int64)
