@@ -112,6 +112,33 @@ def test_lockstep_and_adaptive_maps_agree_on_the_tank_case():
     assert a.fraction.values == pytest.approx(b.fraction.values, abs=0.03)
 
 
+
+@pytest.mark.parametrize("case", ["smooth", "barrier"])
+def test_lockstep_map_agrees_with_a_tight_tolerance_reference(case):
+    """The benchmark's maps (smooth forced roll at RK4 T/128; the tank case with a barrier, impacts and dry
+    friction at the automatic step) against the core simulator at rtol 1e-10: >= 99.5 % of the cells
+    have the same label and the attractors lie where the reference's do."""
+    import math
+    from pathlib import Path
+
+    from shiproll.scenario import Scenario
+
+    if case == "smooth":
+        model = Scenario.load(Path(sr.__file__).parent / "examples" / "tank_no_barrier.toml").build()[0]
+        model, exc, bar = model.with_params(coulomb=0.0), sr.WaveExcitation([sr.WaveComponent(0.16, 4.8)]), None
+        kw = dict(phi=(-1.3, 1.3, 24), dphi=(-4.0, 4.0, 24), periods=50)
+        lock = dict(steps_per_period=128)
+    else:
+        model, exc, bar = Scenario.load(Path(__file__).parents[1] / "benchmarks" / "bench_case.toml").build()[:3]
+        kw = dict(phi=(bar.angle, math.radians(60), 20), dphi=(-3.0, 3.0, 20), periods=12)
+        lock = {}
+    a = basins.compute(model, exc, bar, **kw, **lock)
+    b = basins.compute(model, exc, bar, **kw, method="adaptive", rtol=1e-10, atol=1e-12)
+    assert (a.label.values == b.label.values).mean() >= 0.995
+    assert np.unique(a.label.values).size >= 2  # capsizes and a safe attractor: a map with something to agree on
+    assert a.attractor_angle.values == pytest.approx(b.attractor_angle.values, abs=1e-3)
+
+
 def _map(label, reference_safe):
     """A hand-made basin map on a 21 x 21 grid over [-1, 1]^2 with attractor 0 at the origin."""
     import xarray as xr
