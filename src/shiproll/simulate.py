@@ -117,7 +117,7 @@ def _transform_constant(barrier, formulation):
 
 def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
              max_step=np.inf, formulation="event", capsize_angle=None, max_steps=2_000_000,
-             chatter_height=None, fixed_step=None) -> SimulationResult:
+             chatter_height=None, fixed_step=None, scheme="auto") -> SimulationResult:
     """Simulate the roll of a ship, with impacts, sticking and capsize.
 
     Parameters
@@ -135,7 +135,7 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
         Output times [s]; None gives every accepted step plus every event (an impact appears twice,
         with the velocity before and after).
     rtol, atol : float
-        Tolerances of the embedded Dormand-Prince 5(4) scheme.
+        Tolerances of the embedded Runge-Kutta scheme.
     max_step : float
         Largest step [s].
     formulation : {"event", "ivanov", "zhuravlev"}
@@ -155,6 +155,12 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
     fixed_step : float, optional
         Take steps of this size [s] without error control (events still cut steps), e.g. for
         time-step convergence studies; None (default) is the adaptive scheme.
+    scheme : {"auto", "dopri5", "dop853"}
+        The Runge-Kutta pair: Dormand-Prince 5(4) or 8(5,3) (DOP853, Hairer, Norsett & Wanner 1993), both
+        with their dense output for the events. "auto" (default) takes DOP853 for adaptive steps at
+        ``rtol <= 1e-7`` with ``t_eval`` given, where it needs fewer evaluations (after an event that follows
+        the one before within a step, as in chattering, the next step is Dormand-Prince 5(4)), and
+        Dormand-Prince 5(4) otherwise (``t_eval=None`` outputs every step, and keeps its shorter steps).
 
     Returns
     -------
@@ -200,7 +206,8 @@ def simulate(model, excitation=None, *, barrier=None, y0, t_span, t_eval=None, r
     dense_all = t_eval is None
     te = np.zeros(0) if dense_all else np.ascontiguousarray(t_eval)
     opt = _eng.make_options(rtol=rtol, atol=atol, max_step=max_step, max_work=max_steps, cap_hi=cap_hi,
-                            cap_lo=cap_lo, chatter_height=chatter_height, fixed_step=fixed, dense_all=dense_all)
+                            cap_lo=cap_lo, chatter_height=chatter_height, fixed_step=fixed, dense_all=dense_all,
+                            scheme=scheme)
     out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters = _eng.integrate(
         sys, form, kk, float(y0[0]), float(y0[1]), float(ts[0]), float(ts[1]), te, opt)
     impacts = imp[:n_imp]

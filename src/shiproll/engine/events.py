@@ -1,9 +1,10 @@
 """Event search inside a step, on the step's interpolant, for every integrator.
 
 An integrator describes its step by the polynomial interpolant of its two integrated components,
-``y_c(theta) = sum_m c[c, m] theta^m`` for ``0 <= theta <= 1`` (degree 4 at most): the engine's
-Dormand-Prince dense output (:func:`dense_coefficients`), the ensemble lanes' cubic Hermite
-(:func:`hermite_coefficients`). :func:`find_event` then applies one rule to either: the velocity
+``y_c(theta) = sum_m c[c, m] theta^m`` for ``0 <= theta <= 1`` (of degree ``c.shape[1] - 1``): the
+engine's Dormand-Prince 5(4) dense output (:func:`dense_coefficients`, degree 4), its 8(5,3) dense output
+(:func:`shiproll.engine.rk.dense8_coefficients`, degree 7), the ensemble lanes' cubic Hermite
+(:func:`hermite_coefficients`, degree 4 with a zero top coefficient). :func:`find_event` then applies one rule to either: the velocity
 component is tested for a reversal at 1/4, 1/2, 3/4 and the end of the step (so the angle is monotone
 on the part before it and a shallow crossing cannot hide inside the step), then the watched angle levels
 (the barrier, the capsize angles) are tested on that monotone part. An event is a crossing of
@@ -19,12 +20,13 @@ import numpy as np
 from numba import njit
 
 from .contact import CAPSIZE, IMPACT, NONE, REST
-from .rk import step
+from .rk import increment, increment8, step, step8
 from .tableau import P
+from .tableau8 import STAGES as STAGES8
 
 _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-DEGREE = 4
+DEGREE = 4  # of the Dormand-Prince 5(4) and Hermite interpolants, c (2, 5); DOP853's is 7, c (2, 8)
 # the interpolant's rows, as numpy integers: numba compiles a callee once for every distinct integer
 # literal it is handed, a numpy scalar is a plain int64 to it (one compilation, a shorter cold start)
 ANGLE = np.int64(0)
@@ -65,18 +67,31 @@ def _hermite_row(c, r, y, m0, z, m1):
 
 @njit(**_INNER)
 def value(c, comp, theta):
-    """The interpolant of component ``comp`` at ``theta``."""
-    acc = c[comp, DEGREE]
-    for m in range(DEGREE - 1, -1, -1):
+    """The interpolant of component ``comp`` at ``theta`` (its degree is ``c.shape[1] - 1``)."""
+    deg = c.shape[1] - 1
+    acc = c[comp, deg]
+    for m in range(deg - 1, -1, -1):
         acc = acc * theta + c[comp, m]
     return acc
 
 
 @njit(**_INNER)
+def above(c, comp, theta, level):
+    """``y[comp](theta) - level`` with ``level`` taken off the constant term first, so a step that starts on
+    the level (a flight from the barrier) keeps the full precision of its small excursion from it."""
+    deg = c.shape[1] - 1
+    acc = c[comp, deg]
+    for m in range(deg - 1, 0, -1):
+        acc = acc * theta + c[comp, m]
+    return acc * theta + (c[comp, 0] - level)
+
+
+@njit(**_INNER)
 def slope(c, comp, theta):
     """``d/dtheta`` of the interpolant of component ``comp``."""
-    acc = DEGREE * c[comp, DEGREE]
-    for m in range(DEGREE - 1, 0, -1):
+    deg = c.shape[1] - 1
+    acc = deg * c[comp, deg]
+    for m in range(deg - 1, 0, -1):
         acc = acc * theta + m * c[comp, m]
     return acc
 
@@ -90,13 +105,13 @@ def root(c, comp, level, sgn, ta, tb):
     narrows the bracket), so the result is always a sign change of the interpolant; it converges in a
     few iterations where the crossing is simple and falls back to bisection where it is not (grazing).
     """
-    ga = sgn * (value(c, comp, ta) - level)
-    gb = sgn * (value(c, comp, tb) - level)
+    ga = sgn * above(c, comp, ta, level)
+    gb = sgn * above(c, comp, tb, level)
     th = ta + ga * (tb - ta) / (ga - gb) if ga != gb else 0.5 * (ta + tb)
     if not (ta <= th <= tb):
         th = 0.5 * (ta + tb)
     for _ in range(100):
-        g = sgn * (value(c, comp, th) - level)
+        g = sgn * above(c, comp, th, level)
         if g < 0.0:
             tb = th
         else:
@@ -155,7 +170,7 @@ def find_event(c, z0, z1, watch_reversal, vsign, has_bar, phib, cap_hi, cap_lo, 
             continue
         if transformed:
             sg, lev = sg * br0, br0 * (lev - phib)
-        g_end = sg * (value(c, ANGLE, th_end) - lev) if th_end < 1.0 else sg * (z0 - lev)
+        g_end = sg * above(c, ANGLE, th_end, lev) if th_end < 1.0 else sg * (z0 - lev)
         if g_end < 0.0:
             th = root(c, ANGLE, lev, sg, 0.0, th_end)
             if th < th_ev:
@@ -168,20 +183,33 @@ def find_event(c, z0, z1, watch_reversal, vsign, has_bar, phib, cap_hi, cap_lo, 
 
 
 @njit(**_INNER)
-def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k2):
+def _full_step(scheme, form, t, y0, y1, h, br0, br1, sys, kk, phib, k2):
+    """A step of the integrator's scheme (0: Dormand-Prince 5(4), 1: 8(5,3)): ``(z0, z1, row of f(z), d0)``,
+    ``d0`` the step's increment of the first component (``z0 = y0 + d0``), from the stages."""
+    if scheme == 0:
+        z0, z1, e0, e1 = step(form, t, y0, y1, h, br0, br1, sys, kk, phib, k2)
+        return z0, z1, 6, increment(k2, h)
+    z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, h, br0, br1, sys, kk, phib, k2)
+    return z0, z1, STAGES8, increment8(k2, h)
+
+
+@njit(**_INNER)
+def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k2, scheme=0):
     """Newton refinement of an event time with full steps of the integrator from ``(t, y)``.
 
-    ``k[0]`` holds ``f(t, y)``. Each iteration takes one step of size ``theta h`` (5th-order accurate,
-    unlike the 4th-order dense output) and corrects ``theta`` by the component's own derivative.
-    Returns ``(theta, z0, z1)``: the refined fraction of the step and the state there.
+    ``k[0]`` holds ``f(t, y)``. Each iteration takes one step of size ``theta h`` of the integrator's
+    ``scheme`` (more accurate than its dense output) and corrects ``theta`` by the component's own
+    derivative. Returns ``(theta, z0, z1, steps)``: the refined fraction of the step, the state there and
+    the number of steps taken.
     """
     k2[0, 0] = k[0, 0]
     k2[0, 1] = k[0, 1]
     th = theta
-    z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    n = 1
     for _ in range(4):
-        g = (z0 if comp == 0 else z1) - level
-        dg = k2[6, comp]
+        g = ((y0 - level) + d0) if comp == 0 else z1 - level  # the angle's excursion in full precision
+        dg = k2[last, comp]
         if dg == 0.0 or not np.isfinite(dg):
             break
         dth = -g / (dg * h)
@@ -194,6 +222,7 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
             th = new
             break
         th = new
-        z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-    z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-    return th, z0, z1
+        z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+        n += 1
+    z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    return th, z0, z1, n + 1

@@ -9,8 +9,10 @@ keeps the full order of the scheme.
 
 The loop of :func:`integrate` alternates four steps: :func:`_impact` (the contact rules of
 :mod:`shiproll.engine.contact` at the barrier), :func:`_leave_rest` (Filippov's rule at ``phi' = 0``),
-:func:`~shiproll.engine.contact.scan_release` (a rest held until the force lets go) and one Dormand-Prince step of flight with the
-events of :mod:`shiproll.engine.events` located inside it. The flight step is written in the loop
+:func:`~shiproll.engine.contact.scan_release` (a rest held until the force lets go) and one Runge-Kutta step of flight with the
+events of :mod:`shiproll.engine.events` located inside it: Dormand-Prince 5(4), or at tight tolerances
+Dormand-Prince 8(5,3) (DOP853, whose three dense-output stages are taken only where an event is
+watched or an output time falls in the step), with the same event search and the same contact rules. The flight step is written in the loop
 itself: as a function of its own it cost about 5 % of a whole run (measured). Options come in one
 :class:`Options` tuple made by :func:`make_options`; status codes are those of :mod:`shiproll.status`.
 """
@@ -25,9 +27,9 @@ from numba import njit
 
 from .. import status as st
 from .contact import CAPSIZE, FLY, IMPACT, NONE, REST, TAIL, bounce, rest_direction, scan_release, start_action
-from .events import dense_coefficients, find_event, refine
+from .events import dense_coefficients, find_event, refine, value
 from .physics import HASBAR, MF, PHIB, QA, free_force, rhs, to_physical
-from .rk import dense, error_norm, initial_step, step
+from .rk import dense, dense8_coefficients, error_norm, error_norm8, initial_step, step, step8
 
 _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -36,27 +38,46 @@ _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 STICK_FRICTION, STICK_BARRIER = 0.0, 1.0
 
 Options = namedtuple("Options", ["rtol", "atol", "max_step", "max_work", "cap_hi", "cap_lo", "chatter_height",
-                                 "fixed_step", "dense_all"])
+                                 "fixed_step", "dense_all", "scheme"])
 Options.__doc__ = """Options of :func:`integrate` (make them with :func:`make_options`).
 
 rtol, atol : tolerances of the error control; max_step : largest step [s]; max_work : budget of steps,
 rest sub-steps and events; cap_hi, cap_lo : capsize angles [rad] (inf: none); chatter_height : bounce
 height [rad] below which a chattering sequence ends in rest; fixed_step : step size [s] without error
-control (0: adaptive); dense_all : output every step and event (else only the times of ``t_eval``)."""
+control (0: adaptive); dense_all : output every step and event (else only the times of ``t_eval``);
+scheme : 0 Dormand-Prince 5(4), 1 Dormand-Prince 8(5,3) (DOP853)."""
+
+SCHEMES = ("auto", "dopri5", "dop853")
+# at and below this rtol DOP853 takes fewer right-hand-side evaluations than Dormand-Prince 5(4) on the
+# package's benchmark trajectories (tank case with impacts and dry friction: 44 % fewer at 1e-8, 12 % at
+# 1e-7, 18 % more at 1e-6), so "auto" chooses it there
+AUTO_DOP853_RTOL = 1e-7
 
 
 def make_options(*, rtol=1e-8, atol=1e-10, max_step=math.inf, max_work=2_000_000, cap_hi=math.inf,
-                 cap_lo=-math.inf, chatter_height=1e-9, fixed_step=0.0, dense_all=False) -> Options:
-    """An :class:`Options` tuple with the types the compiled integrator expects."""
+                 cap_lo=-math.inf, chatter_height=1e-9, fixed_step=0.0, dense_all=False, scheme="auto") -> Options:
+    """An :class:`Options` tuple with the types the compiled integrator expects.
+
+    ``scheme``: "dopri5" (Dormand-Prince 5(4)), "dop853" (8(5,3)) or "auto": DOP853 for adaptive steps at
+    ``rtol <= AUTO_DOP853_RTOL``, where it needs fewer evaluations, else Dormand-Prince 5(4); with
+    ``dense_all`` (every step is an output point) "auto" keeps Dormand-Prince 5(4), whose shorter steps
+    are the output's resolution.
+    """
+    if scheme not in SCHEMES:
+        raise ValueError(f"scheme must be one of {SCHEMES} (Dormand-Prince 5(4), 8(5,3) or chosen by the "
+                         f"tolerance), got {scheme!r}")
+    if scheme == "auto":
+        tight = float(fixed_step) <= 0.0 and float(rtol) <= AUTO_DOP853_RTOL and not dense_all
+        scheme = "dop853" if tight else "dopri5"
     return Options(float(rtol), float(atol), float(max_step), np.int64(max_work), float(cap_hi), float(cap_lo),
-                   float(chatter_height), float(fixed_step), bool(dense_all))
+                   float(chatter_height), float(fixed_step), bool(dense_all), np.int64(scheme == "dop853"))
 
 
 @njit(**_INNER)
 def with_capsize(opt, cap_hi, cap_lo):
     """``opt`` with other capsize angles [rad] (for the ensembles, whose systems each have their own)."""
     return Options(opt.rtol, opt.atol, opt.max_step, opt.max_work, cap_hi, cap_lo, opt.chatter_height,
-                   opt.fixed_step, opt.dense_all)
+                   opt.fixed_step, opt.dense_all, opt.scheme)
 
 
 @njit(**_INNER)
@@ -84,6 +105,20 @@ def _emit_dense(out, je, t_eval, t, t_end, h, y0, y1, k, form, br0, br1, kk, phi
         th = min(max(th, 0.0), 1.0)
         d0, d1 = dense(k, h, y0, y1, th)
         p, v = to_physical(form, d0, d1, br0, br1, kk, phib)
+        out[je, 0] = t_eval[je]
+        out[je, 1] = p
+        out[je, 2] = v
+        je += 1
+    return je
+
+
+@njit(**_INNER)
+def _emit_poly(out, je, t_eval, t, t_end, h, c, form, br0, br1, kk, phib):
+    """Fill the requested output times in ``(t, t_end]`` from the interpolant ``c`` of the last step."""
+    while je < t_eval.shape[0] and t_eval[je] <= t_end:
+        th = (t_eval[je] - t) / h
+        th = min(max(th, 0.0), 1.0)
+        p, v = to_physical(form, value(c, 0, th), value(c, 1, th), br0, br1, kk, phib)
         out[je, 0] = t_eval[je]
         out[je, 1] = p
         out[je, 2] = v
@@ -148,9 +183,17 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
     ``(t, phi, phi')``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
     ``(start, end, phi, kind)`` and ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
     """
-    k = np.empty((7, 2))
-    k2 = np.empty((7, 2))
+    high = opt.scheme == 1
+    recent = False  # events close together: the next step is Dormand-Prince 5(4) (see below)
+    t_prev_ev = -np.inf
+    k = np.empty((16, 2))  # the stages (7 rows for Dormand-Prince 5(4), 16 for 8(5,3))
+    k2 = np.empty((16, 2))
     coef = np.empty((2, 5))
+    coef8 = np.empty((2, 8))
+    ws = np.empty((2, 8))
+    scheme = 0
+    fsal = 6  # the row of f at the new point
+    expo = 0.2  # 1 / (order of the error estimate + 1)
     has_bar = sys[HASBAR] != 0.0
     phib = sys[PHIB]
     mf = sys[MF]
@@ -159,6 +202,7 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
     # argument of the barrier and capsize detection needs them; a smooth free-side run skips them
     watch_v = (form == 1 or has_bar or mf != 0.0 or sys[QA] != 0.0 or np.isfinite(opt.cap_hi)
                or np.isfinite(opt.cap_lo))
+    watch_any = watch_v or has_bar or np.isfinite(opt.cap_hi) or np.isfinite(opt.cap_lo)
 
     out = np.empty((1024, 3)) if dense_all else np.empty((t_eval.shape[0], 3))
     imp = np.empty((64, 4))
@@ -272,27 +316,43 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
             need_f0 = False
             if h == 0.0:
                 h = initial_step(form, t, y0, y1, k[0, 0], k[0, 1], br0, br1, sys, kk, phib,
-                                 opt.rtol, opt.atol, opt.max_step)
+                                 opt.rtol, opt.atol, opt.max_step, expo)
                 nfev += 1
+        # with DOP853 chosen, a step after an event that came less than a step after the one before is taken
+        # by Dormand-Prince 5(4): between close events (a chattering sequence) the flights are short, where
+        # eight orders do not pay for fifteen evaluations; DOP853 takes over as soon as a step ends
+        # without an event
+        scheme = 1 if (high and not recent) else 0
+        fsal = 6 if scheme == 0 else 12
+        expo = 0.2 if scheme == 0 else 0.125
         hstep = opt.fixed_step if opt.fixed_step > 0.0 else min(h, opt.max_step)
         last = False
         if t + hstep * (1.0 + 1e-9) >= t1:  # no sliver of a step left at the end
             hstep = t1 - t
             last = True
-        z0, z1, e0, e1 = step(form, t, y0, y1, hstep, br0, br1, sys, kk, phib, k)
+        if scheme == 0:
+            z0, z1, e0, e1 = step(form, t, y0, y1, hstep, br0, br1, sys, kk, phib, k)
+            g0 = g1 = 0.0
+            nfev += 6
+        else:
+            z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, hstep, br0, br1, sys, kk, phib, k)
+            nfev += 12
         code = 1  # accepted; 0 rejected (retry with hstep); < 0 a status: the step size collapsed
         err = 0.0
-        if not (np.isfinite(z0) and np.isfinite(z1) and np.isfinite(e0) and np.isfinite(e1)):
+        if not (np.isfinite(z0) and np.isfinite(z1) and np.isfinite(e0) and np.isfinite(e1) and np.isfinite(g0)
+                and np.isfinite(g1)):
             h_new = 0.25 * hstep
             code = st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0
             hstep = h_new
         else:
-            err = error_norm(y0, y1, z0, z1, e0, e1, opt.rtol, opt.atol)
+            if scheme == 0:
+                err = error_norm(y0, y1, z0, z1, e0, e1, opt.rtol, opt.atol)
+            else:
+                err = error_norm8(y0, y1, z0, z1, e0, e1, g0, g1, hstep, opt.rtol, opt.atol)
             if err > 1.0 and opt.fixed_step <= 0.0:
-                h_new = hstep * max(0.2, 0.9 * err ** -0.2)
+                h_new = hstep * max(0.2, 0.9 * err ** -expo)
                 code = st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0
                 hstep = h_new
-        nfev += 6
         work += 1
         if code < 0:
             status = code
@@ -304,23 +364,42 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
             continue
         nacc += 1
 
-        # events inside the accepted step, on its dense output
-        dense_coefficients(k, hstep, y0, y1, coef)
-        th_ev, ev_act, ev_comp, ev_level = find_event(coef, z0, z1, watch_v, br0 if form == 0 else br1, has_bar,
-                                                      phib, opt.cap_hi, opt.cap_lo, br0, form == 1)
+        # events inside the accepted step, on its dense output (DOP853's three extra stages only where an
+        # event is watched or an output time falls inside the step)
+        t_new = t1 if last else t + hstep
+        has_dense = True
+        if scheme == 0:
+            dense_coefficients(k, hstep, y0, y1, coef)
+            cf = coef
+        else:
+            cf = coef8
+            has_dense = watch_any or (not dense_all and n_out < t_eval.shape[0] and t_eval[n_out] <= t_new)
+            if has_dense:
+                dense8_coefficients(form, t, y0, y1, z0, z1, hstep, br0, br1, sys, kk, phib, k, coef8, ws)
+                nfev += 3
+        ev_act = NONE
+        th_ev = 2.0
+        ev_comp = 0
+        ev_level = 0.0
+        if has_dense:
+            th_ev, ev_act, ev_comp, ev_level = find_event(cf, z0, z1, watch_v, br0 if form == 0 else br1, has_bar,
+                                                          phib, opt.cap_hi, opt.cap_lo, br0, form == 1)
         if ev_act == NONE:
-            t_new = t1 if last else t + hstep
             if not dense_all:
-                n_out = _emit_dense(out, n_out, t_eval, t, t_new, hstep, y0, y1, k, form, br0, br1, kk, phib)
+                if scheme == 0:
+                    n_out = _emit_dense(out, n_out, t_eval, t, t_new, hstep, y0, y1, k, form, br0, br1, kk, phib)
+                elif has_dense:
+                    n_out = _emit_poly(out, n_out, t_eval, t, t_new, hstep, cf, form, br0, br1, kk, phib)
             t = t_new
             y0 = z0
             y1 = z1
-            k[0, 0] = k[6, 0]
-            k[0, 1] = k[6, 1]
+            k[0, 0] = k[fsal, 0]
+            k[0, 1] = k[fsal, 1]
+            recent = False
             if dense_all:
                 p, v = to_physical(form, y0, y1, br0, br1, kk, phib)
                 out, n_out = _push(out, n_out, t, p, v, 0.0)
-            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
+            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -expo)
             if rejected:
                 factor = min(factor, 1.0)
             rejected = False
@@ -328,11 +407,15 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
             continue
 
         # an event at t + th_ev * hstep: refine with full steps, then act on it
-        th, r0, r1 = refine(form, t, y0, y1, hstep, th_ev, ev_comp, ev_level, br0, br1, sys, kk, phib, k, k2)
-        nfev += 21
+        th, r0, r1, n_ref = refine(form, t, y0, y1, hstep, th_ev, ev_comp, ev_level, br0, br1, sys, kk, phib, k, k2,
+                                   scheme)
+        nfev += 21 if scheme == 0 else 12 * n_ref
         t_ev = t + th * hstep
         if not dense_all:
-            n_out = _emit_dense(out, n_out, t_eval, t, t_ev, hstep, y0, y1, k, form, br0, br1, kk, phib)
+            if scheme == 0:
+                n_out = _emit_dense(out, n_out, t_eval, t, t_ev, hstep, y0, y1, k, form, br0, br1, kk, phib)
+            else:
+                n_out = _emit_poly(out, n_out, t_eval, t, t_ev, hstep, cf, form, br0, br1, kk, phib)
         t = t_ev
         if ev_comp == 0:
             r0 = ev_level
@@ -343,6 +426,8 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
         rejected = False
         h = hstep
         need_f0 = True
+        recent = t_ev - t_prev_ev < hstep
+        t_prev_ev = t_ev
         work += 1
         if dense_all:
             p, v = to_physical(form, y0, y1, br0, br1, kk, phib)
