@@ -10,8 +10,8 @@ here, not read from scenario files, so every revision integrates exactly the sam
 
 * ``simulate``: one trajectory of the tank model (capsize angle 82 deg, dry friction) in two-component
   waves against a barrier at -20 deg, 200 forcing periods, rtol 1e-8 (what ``bench_simulate.py`` times),
-  and the same trajectory by a ``solve_ivp`` DOP853 event-and-restart loop (``solve_ivp_loop.py``, run
-  with this tree's process, the same in every column);
+  with every step as output and with output every 5 ms, and the same trajectory by a ``solve_ivp`` DOP853
+  event-and-restart loop (``solve_ivp_loop.py``, run in a process of this tree, the same for every column);
 * ``chatter``: a ship pressed onto the barrier by a harmonic moment, constant e = 0.7, 40 s;
 * ``ensemble``: 4096 trajectories of the same tank case, 4 common periods of the two wave components
   (15.7 s, 1664 RK4 steps each), lockstep RK4 on all cores (what ``bench_ensemble.py`` times), as RK4
@@ -72,6 +72,13 @@ if "simulate" in wanted:
     res["simulate"], r = best(run, 7)
     res["simulate_impacts"] = len(r.impacts)
     res["simulate_nfev"] = int(r.nfev)
+    # the same with output times (every 5 ms, as the command line writes it): where the scheme may change
+    t_out = np.arange(0.0, 200 * T, 0.005)
+    run_out = lambda: sr.simulate(model, waves, barrier=floe, y0=(0.0, 0.0), t_span=(0.0, 200 * T), t_eval=t_out,
+                                  rtol=1e-8, atol=1e-10)
+    run_out()
+    res["simulate_teval"], r = best(run_out, 7)
+    res["simulate_teval_nfev"] = int(r.nfev)
 if "chatter" in wanted:
     chat = lambda: sr.simulate(sr.RollModel(0.5), sr.HarmonicMoment(-5.0, 0.5), barrier=sr.Barrier(-0.1, 0.7),
                                y0=(0.0, 0.0), t_span=(0.0, 40.0))
@@ -247,6 +254,12 @@ def main():
         for name in names:
             if "simulate" in best[name]:
                 print(f"    {name:<{width}}  {t_ivp / best[name]['simulate']:7.1f}x faster than the solve_ivp loop")
+        row("the same with output every 5 ms", lambda v: f"{v * 1e3:8.2f} ms", "simulate_teval")
+        for name in names:
+            b = best[name]
+            if "simulate_teval" in b:
+                print(f"    {name:<{width}}  {t_ivp / b['simulate_teval']:7.1f}x faster than the solve_ivp loop; "
+                      f"{b['simulate_teval_nfev']} evaluations")
     if "chatter" in args.cases:
         row("chattering into a stick, 40 s", lambda v: f"{v * 1e3:8.3f} ms", "chatter")
     if "ensemble" in args.cases:

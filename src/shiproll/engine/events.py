@@ -183,17 +183,6 @@ def find_event(c, z0, z1, watch_reversal, vsign, has_bar, phib, cap_hi, cap_lo, 
 
 
 @njit(**_INNER)
-def _full_step(scheme, form, t, y0, y1, h, br0, br1, sys, kk, phib, k2):
-    """A step of the integrator's scheme (0: Dormand-Prince 5(4), 1: 8(5,3)): ``(z0, z1, row of f(z), d0)``,
-    ``d0`` the step's increment of the first component (``z0 = y0 + d0``), from the stages."""
-    if scheme == 0:
-        z0, z1, e0, e1 = step(form, t, y0, y1, h, br0, br1, sys, kk, phib, k2)
-        return z0, z1, 6, increment(k2, h)
-    z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, h, br0, br1, sys, kk, phib, k2)
-    return z0, z1, STAGES8, increment8(k2, h)
-
-
-@njit(**_INNER)
 def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k2, scheme=0):
     """Newton refinement of an event time with full steps of the integrator from ``(t, y)``.
 
@@ -205,7 +194,13 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
     k2[0, 0] = k[0, 0]
     k2[0, 1] = k[0, 1]
     th = theta
-    z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    last = 6 if scheme == 0 else STAGES8  # the row of f at the end of a step
+    if scheme == 0:
+        z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+        d0 = increment(k2, th * h)
+    else:
+        z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+        d0 = increment8(k2, th * h)
     n = 1
     for _ in range(4):
         g = ((y0 - level) + d0) if comp == 0 else z1 - level  # the angle's excursion in full precision
@@ -222,7 +217,15 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
             th = new
             break
         th = new
-        z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+        if scheme == 0:
+            z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+            d0 = increment(k2, th * h)
+        else:
+            z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+            d0 = increment8(k2, th * h)
         n += 1
-    z0, z1, last, d0 = _full_step(scheme, form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    if scheme == 0:
+        z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    else:
+        z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
     return th, z0, z1, n + 1

@@ -189,7 +189,8 @@ def dense8_coefficients(form, t, y0, y1, z0, z1, h, br0, br1, sys, kk, phib, k, 
             F[3 + i] = h * d
         # expand the nested form into powers of x: P <- F[i] + (x or 1 - x) P, innermost first
         q = ws[1]
-        q[:] = 0.0
+        for m in range(8):  # an element loop: a slice assignment compiles numba's broadcasting (cold start)
+            q[m] = 0.0
         q[0] = F[6]
         for i in range(5, -1, -1):
             if i % 2 == 1:  # multiply by x
