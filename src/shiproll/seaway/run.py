@@ -181,20 +181,25 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
     seeds = case.seeds(seed, n)
     batches = []
 
-    def build(lo):
-        items = []
-        for k in range(lo, min(lo + batch, n)):
-            xi = case.excitation(seed=seed, realisation=k, n_components=ncomp, _seeds=seeds)
-            if forcing == "table":
-                xi = harmonic_table(xi.harmonics(model), 0.0, ns * dt, dt / steps)
-            items.append((model, xi, None))
-        return items
+    def one(k):
+        xi = case.excitation(seed=seed, realisation=k, n_components=ncomp, _seeds=seeds)
+        if forcing == "table":
+            xi = harmonic_table(xi.harmonics(model), 0.0, ns * dt, dt / steps)
+        return (model, xi, None)
 
-    # the next batch's moments are built while the compiled kernel (which releases the GIL) runs this one
+    # the next batch's moments are built while the compiled kernel (which releases the GIL) runs this one,
+    # on as many threads as numba's (numpy releases the GIL in the tables' products)
     from concurrent.futures import ThreadPoolExecutor
 
+    import numba
+
+    builders = ThreadPoolExecutor(max(1, numba.get_num_threads()), thread_name_prefix="shiproll-seaway-build")
+
+    def build(lo):
+        return list(builders.map(one, range(lo, min(lo + batch, n))))
+
     starts = list(range(0, n, batch))
-    with ThreadPoolExecutor(1, thread_name_prefix="shiproll-seaway") as pool:
+    with builders, ThreadPoolExecutor(1, thread_name_prefix="shiproll-seaway") as pool:
         nxt = pool.submit(build, starts[0])
         for b, lo in enumerate(starts):
             items = nxt.result()
