@@ -68,6 +68,11 @@ def _hermite_row(c, r, y, m0, z, m1):
 @njit(**_INNER)
 def value(c, comp, theta):
     """The interpolant of component ``comp`` at ``theta`` (its degree is ``c.shape[1] - 1``)."""
+    if c.shape[1] == DEGREE + 1:  # a fixed trip count, unrolled: the lanes' and Dormand-Prince 5(4)'s case
+        acc = c[comp, DEGREE]
+        for m in range(DEGREE - 1, -1, -1):
+            acc = acc * theta + c[comp, m]
+        return acc
     deg = c.shape[1] - 1
     acc = c[comp, deg]
     for m in range(deg - 1, -1, -1):
@@ -79,6 +84,11 @@ def value(c, comp, theta):
 def above(c, comp, theta, level):
     """``y[comp](theta) - level`` with ``level`` taken off the constant term first, so a step that starts on
     the level (a flight from the barrier) keeps the full precision of its small excursion from it."""
+    if c.shape[1] == DEGREE + 1:
+        acc = c[comp, DEGREE]
+        for m in range(DEGREE - 1, 0, -1):
+            acc = acc * theta + c[comp, m]
+        return acc * theta + (c[comp, 0] - level)
     deg = c.shape[1] - 1
     acc = c[comp, deg]
     for m in range(deg - 1, 0, -1):
@@ -89,6 +99,11 @@ def above(c, comp, theta, level):
 @njit(**_INNER)
 def slope(c, comp, theta):
     """``d/dtheta`` of the interpolant of component ``comp``."""
+    if c.shape[1] == DEGREE + 1:
+        acc = DEGREE * c[comp, DEGREE]
+        for m in range(DEGREE - 1, 0, -1):
+            acc = acc * theta + m * c[comp, m]
+        return acc
     deg = c.shape[1] - 1
     acc = deg * c[comp, deg]
     for m in range(deg - 1, 0, -1):
