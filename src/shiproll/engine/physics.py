@@ -23,6 +23,9 @@ A system is packed by :func:`shiproll.engine.pack.pack_system` into ONE contiguo
 ``STUCKDT``         sub-step [s] of the release scan while at rest (1/128 of the shortest harmonic
                     period, the modulation's highest harmonic included; inf without harmonics: tables
                     are scanned breakpoint by breakpoint)
+``FRATE``           a bound of ``|d xi / dt|`` [1/s^3]: ``sum |a w|`` over the harmonic rows (inf with a
+                    table or a restoring modulation); the release scan at rest steps over the time the
+                    force needs to reach the friction band at that rate
 ``NMOD, OMOD``      restoring modulation (parametric excitation): ``K`` harmonics (0: none) and the block
                     ``(w [rad/s], n, m[0, 1], ..., m[0, K], m[1, 1], ..., m[n-1, K])``, each ``m[j, k]``
                     a pair ``(P_kj, Q_kj)`` [1/s^2 / rad^j], meaning (see :func:`modulation`)
@@ -40,7 +43,7 @@ import numpy as np
 from numba import njit
 
 (C1, QA, B3, MF, RKIND, RSCALE, YL, SL, YR, SR, HASBAR, PHIB, LAW, LP0, LP1, SCATTER, SEED,
- NPOLY, OPOLY, NSEG, OX, OC, NHARM, OHARM, NTAB, OTAB, NBTAB, OBTAB, STUCKDT, NMOD, OMOD) = range(31)
+ NPOLY, OPOLY, NSEG, OX, OC, NHARM, OHARM, NTAB, OTAB, NBTAB, OBTAB, STUCKDT, NMOD, OMOD, FRATE) = range(32)
 HEADER = 32
 
 _JIT = dict(cache=True, nogil=True, fastmath={"contract"})  # as the ensemble kernel: the same bits everywhere
@@ -49,7 +52,18 @@ _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 @njit(**_INNER)
 def _bracket(p, start, n, x):
-    """Index i with p[start + i] <= x < p[start + i + 1], for 0 <= i <= n - 2 (binary search)."""
+    """Index i with p[start + i] <= x < p[start + i + 1], for 0 <= i <= n - 2.
+
+    The index a uniform spacing would give is tried first (the only one for an evenly spaced table, such
+    as a roll moment tabulated on the RK4 grid: one test instead of a search); otherwise a binary search.
+    Both return the one index that brackets ``x``, so the result does not depend on which found it.
+    """
+    x0 = p[start]
+    span = p[start + n - 1] - x0
+    if span > 0.0:
+        g = int(min(max((x - x0) / span * (n - 1), 0.0), n - 2.0))
+        if p[start + g] <= x < p[start + g + 1]:
+            return g
     lo = 0
     hi = n - 1
     while hi - lo > 1:
