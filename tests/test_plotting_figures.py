@@ -78,3 +78,36 @@ def test_the_overhang_check_sees_a_clipped_title():
     ax.set_title("a title far too long for a figure this narrow, so it runs off both sides")
     assert {"left", "right"} <= set(_inside(fig))
     plt.close(fig)
+
+
+def test_simulation_figures_show_the_capsize_and_keep_the_legend_off_the_trajectory():
+    import shiproll as sr
+    from shiproll.plotting import simulation as sim
+
+    model = sr.RollModel.from_capsize_angle(4.2, math.radians(82), zeta=0.14)
+    res = sr.simulate(model, sr.HarmonicMoment(30.0, 4.2), barrier=sr.Barrier(math.radians(-20), restitution=0.73),
+                      y0=(0.0, 0.0), t_span=(0.0, 20.0))
+    assert res.capsized
+    fig = sim.time_history(res, title="capsize")
+    ax = fig.axes[0]
+    assert ax.get_xlim()[1] > res.capsize_time  # the mark is inside the frame, not on it
+    assert any(t.get_text().startswith("capsize at ") for t in ax.get_legend().get_texts())
+    assert not _inside(fig)
+    fig = sim.phase_portrait(res, title="portrait")
+    ax = fig.axes[0]
+    fig.canvas.draw()
+    legend = ax.get_legend().get_window_extent()
+    assert legend.y0 >= ax.get_window_extent().y1 - 1  # above the axes, over no data
+    assert not _inside(fig)
+
+
+def test_the_inertia_curve_writes_full_numbers():
+    from shiproll.plotting import resonance as res_plots
+    from shiproll.resonance import herm_sweep
+
+    import shiproll as sr
+
+    ds = herm_sweep(sr.RollModel(1.0, zeta=0.1), [0.9, 1.0, 1.1], 0.01, direction="up")
+    fig = res_plots.inertia_curve(ds)
+    fig.canvas.draw()
+    assert fig.axes[0].yaxis.get_offset_text().get_text() == ""

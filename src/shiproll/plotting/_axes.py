@@ -27,13 +27,13 @@ def angle_scale(degrees: bool):
 
 def portrait_labels(ax, k, unit, barrier_angle, title):
     """Barrier line, axis labels and title of a phase portrait (angles scaled by ``k``)."""
-    if barrier_angle is not None:
+    if barrier_angle is not None:  # the legend above the axes, never over the trajectory
         ax.axvline(k * barrier_angle, color="k", lw=1.2, ls="--", label="barrier")
-        ax.legend(loc="upper right", fontsize="small", frameon=False)
+        ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize="small", frameon=False, borderaxespad=0.1)
     ax.set_xlabel(f"roll angle [{unit}]")
     ax.set_ylabel(f"roll velocity [{unit}/s]")
     if title:
-        ax.set_title(title)
+        ax.set_title(title, loc="left", fontsize="medium")
 
 
 def legend_below(ax, ncols=4):

@@ -125,6 +125,7 @@ def inertia_curve(ds, ax=None, title=None):
     """
     fig, ax = _axes(ax)
     _branch_lines(ax, ds, "total_inertia")
+    ax.ticklabel_format(axis="y", style="plain", useOffset=False)  # 1.00001, not "1e-5 + 1"
     ax.set_xlabel("forcing frequency [rad/s]")
     ax.set_ylabel(f"total inertia [{ds['total_inertia'].attrs.get('units', '')}]")
     ax.set_title(title or "total inertia at roll peaks")

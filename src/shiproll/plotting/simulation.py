@@ -43,11 +43,14 @@ def time_history(result, ax=None, degrees=True, barrier=True, title=None):
         labelled.add(kind)
     if barrier and result.barrier is not None:
         ax.axhline(k * result.barrier.angle, color="k", lw=1.2, ls="--", label="barrier")
-    if result.capsized:
-        ax.axvline(result.capsize_time, color="C3", lw=1.0, ls=":", label="capsize")
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"roll angle [{unit}]")
     ax.margins(x=0)
+    if result.capsized:  # the run ends there: leave room after it so the mark is not hidden by the frame
+        t0, t1 = float(result.t[0]), float(result.capsize_time)
+        ax.set_xlim(t0, t1 + 0.03 * max(t1 - t0, 1e-9))
+        ax.axvline(t1, color="C3", lw=1.0, ls=":")
+        ax.plot([t1], [k * float(result.phi[-1])], "X", color="C3", ms=7, label=f"capsize at {t1:.3g} s")
     if title:
         ax.set_title(title, loc="left", fontsize="medium")
     ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize="small", frameon=False, ncols=4,
