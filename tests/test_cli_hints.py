@@ -120,3 +120,14 @@ def test_identify_gives_the_release_angle_in_degrees_too(tmp_path):
     row = [ln for ln in res.output.splitlines() if "release_angle" in ln][0]
     value = float(row.split("│")[2])
     assert f"{__import__('math').degrees(value):.4g} deg" in row
+
+
+def test_basins_take_the_velocities_in_degrees_too():
+    import math
+
+    from shiproll.cli.global_dynamics import velocity_range
+
+    assert velocity_range(None, "-90:90") == (math.radians(-90.0), math.radians(90.0))
+    assert velocity_range("-1:2", None) == (-1.0, 2.0) and velocity_range(None, None) == (-3.0, 3.0)
+    with pytest.raises(ValueError, match=r"give the initial roll velocities once: --dphi \[rad/s\] or --dphi-deg"):
+        velocity_range("-1:1", "-30:30")

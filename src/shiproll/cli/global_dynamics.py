@@ -88,11 +88,24 @@ def _verify_erosion(output: Path):
         raise typer.Exit(code=1)
 
 
+def velocity_range(dphi, dphi_deg):
+    """The initial roll velocities [rad/s] of ``--dphi`` [rad/s] or ``--dphi-deg`` [deg/s] (one of them)."""
+    if dphi is not None and dphi_deg is not None:
+        raise ValueError("give the initial roll velocities once: --dphi [rad/s] or --dphi-deg [deg/s]")
+    if dphi_deg is not None:
+        lo, hi = parse_range("--dphi-deg", dphi_deg, bounds_only=True)
+        return math.radians(float(lo)), math.radians(float(hi))
+    lo, hi = parse_range("--dphi", "-3:3" if dphi is None else dphi, bounds_only=True)
+    return float(lo), float(hi)
+
+
 def basins(
     scenario: Path = typer.Argument(..., help="scenario TOML file"),
     grid: str = typer.Option("200x200", "--grid", help="cells: angles x velocities, e.g. 400x400"),
     phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles start:stop [deg]"),
-    dphi: str = typer.Option("-3:3", "--dphi", help="initial roll velocities start:stop [rad/s]"),
+    dphi: str = typer.Option(None, "--dphi", help="initial roll velocities start:stop [rad/s] (default -3:3)"),
+    dphi_deg: str = typer.Option(None, "--dphi-deg", help="initial roll velocities start:stop [deg/s], instead of "
+                                 "--dphi"),
     periods: int = typer.Option(100, "--periods", help="forcing periods each cell may take to settle"),
     phase_deg: float = typer.Option(0.0, "--phase-deg", help="forcing phase of the section [deg]"),
     tile: int = typer.Option(64, "--tile", help="tile side in cells"),
@@ -112,7 +125,7 @@ def basins(
     try:
         n_phi, n_v = _grid(grid)
         lo, hi = parse_range("--phi-deg", phi_deg, bounds_only=True)
-        vlo, vhi = parse_range("--dphi", dphi, bounds_only=True)
+        vlo, vhi = velocity_range(dphi, dphi_deg)
         model, exc, barrier = _load(scenario)
         started = time.perf_counter()
         ds = bs.compute(model, exc, barrier, phi=(math.radians(lo), math.radians(hi), n_phi), dphi=(vlo, vhi, n_v),
@@ -143,7 +156,9 @@ def erosion(
     amplitude_scale: str = typer.Option("0.2:2:10", "--amplitude-scale", help=f"factors on the excitation: {RANGE_HELP}"),
     grid: str = typer.Option("100x100", "--grid", help="cells per basin map: angles x velocities"),
     phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles start:stop [deg]"),
-    dphi: str = typer.Option("-3:3", "--dphi", help="initial roll velocities start:stop [rad/s]"),
+    dphi: str = typer.Option(None, "--dphi", help="initial roll velocities start:stop [rad/s] (default -3:3)"),
+    dphi_deg: str = typer.Option(None, "--dphi-deg", help="initial roll velocities start:stop [deg/s], instead of "
+                                 "--dphi"),
     periods: int = typer.Option(60, "--periods", help="forcing periods per cell"),
     tile: int = typer.Option(64, "--tile", help="tile side in cells"),
     scheduler: str = typer.Option(None, "--scheduler", help="dask.distributed scheduler ADDRESS"),
@@ -165,7 +180,7 @@ def erosion(
         n_phi, n_v = _grid(grid)
         scales = parse_range("--amplitude-scale", amplitude_scale)
         lo, hi = parse_range("--phi-deg", phi_deg, bounds_only=True)
-        vlo, vhi = parse_range("--dphi", dphi, bounds_only=True)
+        vlo, vhi = velocity_range(dphi, dphi_deg)
         model, exc, barrier = _load(scenario)
         output.mkdir(parents=True, exist_ok=True)
         ero = bs.erosion(model, exc, barrier, scales=scales, phi=(math.radians(lo), math.radians(hi), n_phi),
