@@ -19,6 +19,7 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
     "numpydoc",
+    "matplotlib.sphinxext.plot_directive",  # gallery figures drawn by their code at build time
     "cli_reference",  # docs/_ext: the command-line reference, written from the typer app
 ]
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
@@ -26,6 +27,12 @@ myst_enable_extensions = ["dollarmath"]
 myst_heading_anchors = 3
 exclude_patterns = ["_build"]
 suppress_warnings = ["myst.xref_missing"]  # links to files of the repository (data, examples) outside the site
+
+plot_include_source = True
+plot_html_show_source_link = False
+plot_html_show_formats = False
+plot_formats = [("png", 110)]
+plot_rcparams = {"figure.dpi": 110}
 
 autosummary_generate = True
 autodoc_default_options = {"members": True, "inherited-members": False}

@@ -111,3 +111,18 @@ def test_the_inertia_curve_writes_full_numbers():
     fig = res_plots.inertia_curve(ds)
     fig.canvas.draw()
     assert fig.axes[0].yaxis.get_offset_text().get_text() == ""
+
+
+@pytest.mark.parametrize("script", sorted((__import__("pathlib").Path(__file__).parents[1] / "docs" / "gallery" /
+                                           "floe_scripts").glob("*.py")), ids=lambda p: p.stem)
+def test_the_gallery_scripts_draw_figures_that_fit(script):
+    """The gallery's figures are drawn by these scripts at documentation build time; each draws one figure that
+    fits its frame."""
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+    exec(compile(script.read_text(), str(script), "exec"), {"__name__": "__gallery__"})
+    figs = [plt.figure(n) for n in plt.get_fignums()]
+    assert len(figs) == 1 and figs[0].axes
+    assert not _inside(figs[0]), _inside(figs[0])
+    plt.close("all")

@@ -38,4 +38,4 @@ def portrait_labels(ax, k, unit, barrier_angle, title):
 
 def legend_below(ax, ncols=4):
     """A frameless legend under the axes."""
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize="small", frameon=False, ncols=ncols)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize="small", frameon=False, ncols=ncols)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ._axes import angle_scale as _scale
 from ._axes import axes
+from ._axes import legend_below
 from ._axes import portrait_labels as _portrait_labels
 
 
@@ -53,8 +54,7 @@ def time_history(result, ax=None, degrees=True, barrier=True, title=None):
         ax.plot([t1], [k * float(result.phi[-1])], "X", color="C3", ms=7, label=f"capsize at {t1:.3g} s")
     if title:
         ax.set_title(title, loc="left", fontsize="medium")
-    ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize="small", frameon=False, ncols=4,
-              borderaxespad=0.1)
+    legend_below(ax, ncols=3)  # under the axes: never over the title or the record
     return fig
 
 
