@@ -131,3 +131,10 @@ def test_basins_take_the_velocities_in_degrees_too():
     assert velocity_range("-1:2", None) == (-1.0, 2.0) and velocity_range(None, None) == (-3.0, 3.0)
     with pytest.raises(ValueError, match=r"give the initial roll velocities once: --dphi \[rad/s\] or --dphi-deg"):
         velocity_range("-1:1", "-30:30")
+
+
+def test_a_run_too_short_for_a_rate_shows_no_impacts_per_period():
+    from shiproll.cli.run import _per_period
+
+    assert _per_period({"impacts_per_forcing_period": 1.423, "duration_s": 0.92, "impacts": 1}) == "-"
+    assert _per_period({"impacts_per_forcing_period": 1.004, "duration_s": 60.0, "impacts": 46}) == "1.004"

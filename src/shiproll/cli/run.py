@@ -48,6 +48,14 @@ def _status_word(code) -> str:
     return {status.DONE: "ran", status.CAPSIZED: "capsized"}.get(code, status.MEANINGS.get(code, str(code)))
 
 
+def _per_period(summary) -> str:
+    """Impacts per forcing period, or "-" for a run shorter than two forcing periods (a rate of one impact in a
+    0.9 s run says nothing)."""
+    rate = summary.get("impacts_per_forcing_period", float("nan"))
+    periods = summary["impacts"] / rate if summary.get("impacts") and rate > 0 else math.inf  # the run's forcing periods
+    return "-" if not math.isfinite(rate) or periods < 2.0 else f"{rate:.3f}"
+
+
 def _summary_table(rows: list[dict]) -> Table:
     """One row per run; compact (two-line headers, no vertical rules) so it reads at 80 columns, and the case
     column never cut (also when the output is piped, where rich assumes 80 columns)."""
@@ -63,7 +71,7 @@ def _summary_table(rows: list[dict]) -> Table:
     for s in rows:
         table.add_row(
             escape(str(s["case"])), escape(_status_word(s["status"])), f"{s['min_roll_angle_deg']:.2f}",
-            f"{s['max_roll_angle_deg']:.2f}", str(s["impacts"]), f"{s.get('impacts_per_forcing_period', float('nan')):.3f}",
+            f"{s['max_roll_angle_deg']:.2f}", str(s["impacts"]), _per_period(s),
             f"{s['stick_time_s']:.3f}", "-" if not s["capsized"] else f"{s['capsize_time_s']:.3f}",
         )
     return table
