@@ -126,3 +126,39 @@ def test_the_gallery_scripts_draw_figures_that_fit(script):
     assert len(figs) == 1 and figs[0].axes
     assert not _inside(figs[0]), _inside(figs[0])
     plt.close("all")
+
+
+def _record_and_sweep_figures():
+    """The record, resonance and parametric plots on small inputs (name -> figure)."""
+    import shiproll as sr
+    from shiproll.parametric import mathieu_chart
+    from shiproll.plotting import parametric as P
+    from shiproll.plotting import records as R
+    from shiproll.plotting import resonance as Z
+
+    t = np.linspace(0.0, 20.0, 2001)
+    phi = 0.2 * np.exp(-0.05 * t) * np.cos(2.0 * t)
+    ds = sr.resonance.herm_sweep(sr.RollModel(1.0, zeta=0.1), [0.8, 1.0, 1.2], 0.01, direction="both",
+                                 trace_omegas=[1.0])
+    return {"records.overlay": R.overlay(t, phi, 1.01 * phi, title="overlay"),
+            "records.time_history": R.time_history(t, phi, title="record", barrier_angle=-0.1),
+            "records.spectrum": R.spectrum(sr.analysis.spectrum(t, phi), title="spectrum"),
+            "records.phase_portrait": R.phase_portrait(t, phi, title="portrait", barrier_angle=-0.1),
+            "resonance.response_curve": Z.response_curve(ds, backbone_model=sr.RollModel(1.0, zeta=0.1)),
+            "resonance.phase_curves": Z.phase_curves(ds),
+            "resonance.traces": Z.traces(ds),
+            "parametric.mathieu_chart": P.mathieu_chart(mathieu_chart(np.linspace(0.5, 2.5, 21),
+                                                                      np.linspace(0.0, 0.3, 7), 0.01))}
+
+
+def test_record_sweep_and_chart_figures_fit_and_write_full_numbers():
+    """Nothing outside the figure, and no offset notation ("1e-5 + 1.8e2") on an axis of nearly equal values
+    (the phase difference of a linear sweep sits at 180 deg to 1e-5)."""
+    import matplotlib.pyplot as plt
+
+    for name, fig in _record_and_sweep_figures().items():
+        fig.canvas.draw()
+        assert not _inside(fig), (name, _inside(fig))
+        offsets = [ax.yaxis.get_offset_text().get_text() for ax in fig.axes]
+        assert not any("+" in o for o in offsets), (name, offsets)
+        plt.close(fig)

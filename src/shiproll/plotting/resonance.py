@@ -109,6 +109,7 @@ def phase_curves(ds, title=None):
             ax.plot(sub["omega"], sub[f"{name}_peaks"], marker=style["marker"], ls="none", ms=3.0, color=color,
                     label=f"{label} (peaks)")
         ax.axhline(ref, color="0.6", lw=0.8, ls=":")
+        ax.ticklabel_format(axis="y", style="plain", useOffset=False)  # 180.00001 deg, not "1e-5 + 1.8e2"
         ax.set_ylabel(f"{ds[name].attrs.get('long_name', name).split(',')[0]} [deg]")
     axes[0].legend(fontsize="x-small", ncol=2)
     axes[1].set_xlabel("forcing frequency [rad/s]")
