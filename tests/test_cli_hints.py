@@ -138,3 +138,16 @@ def test_a_run_too_short_for_a_rate_shows_no_impacts_per_period():
 
     assert _per_period({"impacts_per_forcing_period": 1.423, "duration_s": 0.92, "impacts": 1}) == "-"
     assert _per_period({"impacts_per_forcing_period": 1.004, "duration_s": 60.0, "impacts": 46}) == "1.004"
+
+
+def test_the_command_line_installs_its_warning_printer_once():
+    import warnings
+
+    from typer.testing import CliRunner
+
+    from shiproll import cli
+
+    with warnings.catch_warnings():
+        for _ in range(2):
+            CliRunner().invoke(cli.app, ["tank", "--length", "10", "--depth", "1"])
+        assert warnings.showwarning is cli._show and cli._show.original is not cli._show

@@ -36,24 +36,28 @@ for _module in COMMAND_MODULES:
     _module.register(app)
 
 
+def _show(message, category, filename, lineno, file=None, line=None):
+    """``warnings.showwarning`` of the command line: the package's warnings as one line each."""
+    from .._validation import ShiprollWarning
+
+    if issubclass(category, ShiprollWarning):
+        from rich.markup import escape
+
+        from ._common import console
+
+        console.print(escape(f"warning: {message}"))
+    else:
+        _show.original(message, category, filename, lineno, file, line)
+
+
 @app.callback()
 def _warnings_as_lines() -> None:
     """The package's warnings reach a command's user as one line each (``warning: ...``), never as an error."""
     import warnings
 
     from .._validation import ShiprollWarning
-    from ._common import console
 
-    def show(message, category, filename, lineno, file=None, line=None):
-        if issubclass(category, ShiprollWarning):
-            from rich.markup import escape
-
-            console.print(escape(f"warning: {message}"))
-        else:
-            original(message, category, filename, lineno, file, line)
-
-    original = warnings.showwarning
-    warnings.showwarning = show
+    if warnings.showwarning is not _show:  # once: a second command in one process must not wrap it again
+        _show.original = warnings.showwarning
+        warnings.showwarning = _show
     warnings.simplefilter("default", ShiprollWarning)
-
-__all__ = ["app", "COMMAND_MODULES"]

@@ -198,6 +198,17 @@ def find_event(c, z0, z1, watch_reversal, vsign, has_bar, phib, cap_hi, cap_lo, 
 
 
 @njit(**_INNER)
+def _trial(form, t, y0, y1, dt, br0, br1, sys, kk, phib, k2, scheme):
+    """One step of the integrator's ``scheme`` over ``dt`` (stages into ``k2``): the end state and the angle's
+    increment in full precision."""
+    if scheme == 0:
+        z0, z1, e0, e1 = step(form, t, y0, y1, dt, br0, br1, sys, kk, phib, k2)
+        return z0, z1, increment(k2, dt)
+    z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, dt, br0, br1, sys, kk, phib, k2)
+    return z0, z1, increment8(k2, dt)
+
+
+@njit(**_INNER)
 def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k2, scheme=0):
     """Newton refinement of an event time with full steps of the integrator from ``(t, y)``.
 
@@ -210,12 +221,7 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
     k2[0, 1] = k[0, 1]
     th = theta
     last = 6 if scheme == 0 else STAGES8  # the row of f at the end of a step
-    if scheme == 0:
-        z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-        d0 = increment(k2, th * h)
-    else:
-        z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-        d0 = increment8(k2, th * h)
+    z0, z1, d0 = _trial(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2, scheme)
     n = 1
     for _ in range(4):
         g = ((y0 - level) + d0) if comp == 0 else z1 - level  # the angle's excursion in full precision
@@ -232,15 +238,7 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
             th = new
             break
         th = new
-        if scheme == 0:
-            z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-            d0 = increment(k2, th * h)
-        else:
-            z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-            d0 = increment8(k2, th * h)
+        z0, z1, d0 = _trial(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2, scheme)
         n += 1
-    if scheme == 0:
-        z0, z1, e0, e1 = step(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
-    else:
-        z0, z1, e0, e1, g0, g1 = step8(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2)
+    z0, z1, d0 = _trial(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2, scheme)
     return th, z0, z1, n + 1

@@ -222,7 +222,7 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
                   hysteresis_rtol, model, inertia)
     if transfer is None:
         return ds
-    ds = ds.rename({"moment": "wave_amplitude"}) if "moment" in ds.dims or "moment" in ds.coords else ds
+    ds = ds.rename({"moment": "wave_amplitude"})  # a dimension, or a scalar coordinate for one level
     ds["wave_amplitude"].attrs.update(attrs("wave_amplitude"))
     ds.attrs["wave_moment"] = getattr(transfer, "name", type(transfer).__name__)
     return ds
