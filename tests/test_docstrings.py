@@ -38,7 +38,7 @@ def test_docstring_examples_run(tmp_path, monkeypatch):
 
 
 PUBLIC = ("shiproll", "shiproll.hull", "shiproll.seaway", "shiproll.sgisc", "shiproll.identify", "shiproll.resonance",
-          "shiproll.analysis", "shiproll.basins", "shiproll.parametric")
+          "shiproll.analysis", "shiproll.basins", "shiproll.parametric", "shiproll.coupled")
 _SKIP = doctest.OPTIONFLAGS_BY_NAME["SKIP"]
 
 

@@ -6,9 +6,10 @@
 True
 
 For developers: the geometry lives in ``mesh`` (reading, checks), ``sections`` (station forms, lofting),
-``cuts`` (stations of a mesh), ``_clip`` (exact clipped integrals), ``hydrostatics``; potential flow in
+``cuts`` (stations of a mesh), ``clipping`` (exact clipped integrals), ``hydrostatics``; potential flow in
 ``bem`` (Capytaine); viscous roll damping by Ikeda's component method in ``damping``; the roll model in
-``rollmodel``. The command ``shiproll hull`` is :mod:`shiproll.cli.hull`.
+``rollmodel``; coupled motions in the frequency domain in ``seakeeping``, and Cummins' time-domain model of the
+hull (:func:`cummins_model`, for :mod:`shiproll.coupled`) in ``cummins``. The command ``shiproll hull`` is :mod:`shiproll.cli.hull`.
 """
 
 from .hull import Hull
@@ -16,7 +17,7 @@ from .scaling import froude_scale
 from .sections import Sections
 
 __all__ = ["Hull", "Sections", "froude_scale", "radiation", "convergence_study", "roll_model", "ikeda",
-           "ikeda_simplified", "split_damping"]
+           "ikeda_simplified", "split_damping", "cummins_model"]
 
 
 def __getattr__(name):
@@ -29,6 +30,10 @@ def __getattr__(name):
         from .rollmodel import roll_model
 
         return roll_model
+    if name == "cummins_model":
+        from .cummins import cummins_model
+
+        return cummins_model
     if name in ("ikeda", "ikeda_simplified", "split_damping"):
         from . import damping as _d
 

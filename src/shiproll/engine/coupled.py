@@ -1,0 +1,525 @@
+"""The event-driven integrator of coupled motions: nonlinear roll among linear degrees of freedom with memory.
+
+The state is ``y = (x, x', z)``: the positions ``x`` of the free degrees of freedom (roll among them, at index
+``r``), their velocities, and the states ``z`` of a state-space approximation of the radiation memory. With the
+inverse ``W`` of the mass matrix ``M + A_inf`` the equations are
+
+    x'' = W (F(t) - C x - D x' - C_m z) + w * a_roll,        z' = A_m z + B_m x'
+
+where everything but roll is linear and ``a_roll`` is the roll's own nonlinear acceleration, written by
+:func:`shiproll.engine.physics.acceleration` from a packed roll system ``p`` per unit of the effective roll inertia
+``1 / W[r, r]`` (restoring, viscous damping, dry friction, a roll moment), and ``w = W[:, r] / W[r, r]`` carries it
+to the other degrees of freedom (``w[r] = 1``). The roll acceleration is then ``x_r'' = f_lin + a_roll``; at rest,
+``f = f_lin + free_force`` is the free force that the contact rules of :mod:`shiproll.engine.contact` read, in the
+same units as in the one-degree-of-freedom engine. So the rules (the impact law and chattering, Filippov's rule at
+rest, the release from a stick) are the engine's own, called here as there.
+
+An impact is an impulse on roll alone: roll's velocity jumps as the impact law says and every other velocity by
+``w`` times that jump (``M`` times the jump of velocities is the roll impulse). While roll rests (held by friction
+or on the barrier), the other degrees of freedom move under the constraint ``x_r'' = 0`` and the rest ends where
+the free force leaves the friction band, located on the step's dense output.
+
+Dormand-Prince 5(4) with its dense output, the events on roll found by :func:`shiproll.engine.events.find_event`
+and refined with full steps, as in :mod:`shiproll.engine.integrate`. Options are its :class:`Options`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .. import status as st
+from .contact import CAPSIZE, FLY, IMPACT, NONE, REST, TAIL, bounce, rest_direction, start_action
+from .events import dense_coefficients, find_event
+from .physics import HASBAR, MF, PHIB, QA, STUCKDT, acceleration, free_force, next_breakpoint
+from .tableau import (
+    A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65,
+    B1, B3, B4, B5, B6, C2, C3, C4, C5, E1, E3, E4, E5, E6, E7, P,
+)
+
+_JIT = dict(cache=True, nogil=True)
+_INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+
+STICK_FRICTION, STICK_BARRIER = 0.0, 1.0
+
+
+@njit(**_INNER)
+def linear_roll(t, y, lin, nd, r):
+    """``f_lin``: the roll acceleration of the linear terms alone [1/s^2] (see :func:`rhs`)."""
+    Pm, Qm, Rm, Am, Bm, Wc, Ws, wq, wo = lin
+    acc = 0.0
+    for k in range(wo.shape[0]):
+        acc += Wc[r, k] * np.cos(wo[k] * t) + Ws[r, k] * np.sin(wo[k] * t)
+    for j in range(nd):
+        acc -= Pm[r, j] * y[j] + Qm[r, j] * y[nd + j]
+    for m in range(Am.shape[0]):
+        acc -= Rm[r, m] * y[2 * nd + m]
+    return acc
+
+
+@njit(**_INNER)
+def rhs(t, y, s, held, sys, lin, nd, r, out):
+    """Write ``dy/dt`` into ``out`` on roll's branch ``s = sgn(x_r')``; ``held``: roll rests (``x_r'' = 0``)."""
+    Pm, Qm, Rm, Am, Bm, Wc, Ws, wq, wo = lin
+    nm = Am.shape[0]
+    for i in range(nd):
+        out[i] = y[nd + i]
+        acc = 0.0
+        for k in range(wo.shape[0]):
+            acc += Wc[i, k] * np.cos(wo[k] * t) + Ws[i, k] * np.sin(wo[k] * t)
+        for j in range(nd):
+            acc -= Pm[i, j] * y[j] + Qm[i, j] * y[nd + j]
+        for m in range(nm):
+            acc -= Rm[i, m] * y[2 * nd + m]
+        out[nd + i] = acc
+    if held:
+        a_roll = -out[nd + r]
+        out[r] = 0.0
+    else:
+        a_roll = acceleration(t, y[r], y[nd + r], s, sys)
+    for i in range(nd):
+        out[nd + i] += wq[i] * a_roll
+    if held:
+        out[nd + r] = 0.0
+    for m in range(nm):
+        acc = 0.0
+        for j in range(nm):
+            acc += Am[m, j] * y[2 * nd + j]
+        for j in range(nd):
+            acc += Bm[m, j] * y[nd + j]
+        out[2 * nd + m] = acc
+
+
+@njit(**_INNER)
+def step(t, y, h, s, held, sys, lin, nd, r, k, w, z, e):
+    """One Dormand-Prince 5(4) step; ``k[0]`` holds ``f(t, y)``. The 5th-order state into ``z``, the error
+    estimate into ``e``; ``k`` holds all seven stages afterwards; ``w`` is scratch."""
+    n = y.shape[0]
+    for i in range(n):
+        w[i] = y[i] + h * A21 * k[0, i]
+    rhs(t + C2 * h, w, s, held, sys, lin, nd, r, k[1])
+    for i in range(n):
+        w[i] = y[i] + h * (A31 * k[0, i] + A32 * k[1, i])
+    rhs(t + C3 * h, w, s, held, sys, lin, nd, r, k[2])
+    for i in range(n):
+        w[i] = y[i] + h * (A41 * k[0, i] + A42 * k[1, i] + A43 * k[2, i])
+    rhs(t + C4 * h, w, s, held, sys, lin, nd, r, k[3])
+    for i in range(n):
+        w[i] = y[i] + h * (A51 * k[0, i] + A52 * k[1, i] + A53 * k[2, i] + A54 * k[3, i])
+    rhs(t + C5 * h, w, s, held, sys, lin, nd, r, k[4])
+    for i in range(n):
+        w[i] = y[i] + h * (A61 * k[0, i] + A62 * k[1, i] + A63 * k[2, i] + A64 * k[3, i] + A65 * k[4, i])
+    rhs(t + h, w, s, held, sys, lin, nd, r, k[5])
+    for i in range(n):
+        z[i] = y[i] + h * (B1 * k[0, i] + B3 * k[2, i] + B4 * k[3, i] + B5 * k[4, i] + B6 * k[5, i])
+    rhs(t + h, z, s, held, sys, lin, nd, r, k[6])
+    for i in range(n):
+        e[i] = h * (E1 * k[0, i] + E3 * k[2, i] + E4 * k[3, i] + E5 * k[4, i] + E6 * k[5, i] + E7 * k[6, i])
+
+
+@njit(**_INNER)
+def error_norm(y, z, e, rtol, atol):
+    """RMS norm of the error estimate scaled by ``atol + rtol max(|y|, |z|)`` over every component."""
+    acc = 0.0
+    n = y.shape[0]
+    for i in range(n):
+        sc = atol + rtol * max(abs(y[i]), abs(z[i]))
+        acc += (e[i] / sc) ** 2
+    return np.sqrt(acc / n)
+
+
+@njit(**_INNER)
+def dense(k, h, y, theta, out):
+    """State at ``t + theta h`` from the stages of the last step, into ``out`` (4th order)."""
+    n = y.shape[0]
+    for i in range(n):
+        d = 0.0
+        for j in range(7):
+            d += theta * (P[j, 0] + theta * (P[j, 1] + theta * (P[j, 2] + theta * P[j, 3]))) * k[j, i]
+        out[i] = y[i] + h * d
+
+
+@njit(**_INNER)
+def initial_step(t, y, f0, s, held, sys, lin, nd, r, rtol, atol, hmax, w, f1):
+    """A first step size in the manner of Hairer, Norsett & Wanner (1993), section II.4."""
+    n = y.shape[0]
+    d0 = 0.0
+    d1 = 0.0
+    for i in range(n):
+        sc = atol + rtol * abs(y[i])
+        d0 += (y[i] / sc) ** 2
+        d1 += (f0[i] / sc) ** 2
+    d0 = np.sqrt(d0 / n)
+    d1 = np.sqrt(d1 / n)
+    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
+    h0 = min(h0, hmax)
+    for i in range(n):
+        w[i] = y[i] + h0 * f0[i]
+    rhs(t + h0, w, s, held, sys, lin, nd, r, f1)
+    d2 = 0.0
+    for i in range(n):
+        sc = atol + rtol * abs(y[i])
+        d2 += ((f1[i] - f0[i]) / sc) ** 2
+    d2 = np.sqrt(d2 / n) / h0
+    h1 = max(1e-6, h0 * 1e-3) if (d1 <= 1e-15 and d2 <= 1e-15) else (0.01 / max(d1, d2)) ** 0.2
+    return min(100.0 * h0, h1, hmax)
+
+
+@njit(**_INNER)
+def _roll_coefficients(k, h, y, nd, r, k2, c):
+    """The roll angle's and velocity's dense output of the last step as polynomials in theta, into ``c`` (2, 5)."""
+    for j in range(7):
+        k2[j, 0] = k[j, r]
+        k2[j, 1] = k[j, nd + r]
+    dense_coefficients(k2, h, y[r], y[nd + r], c)
+
+
+@njit(**_INNER)
+def _refine(t, y, h, theta, comp, level, s, sys, lin, nd, r, k, kt, w, z, e):
+    """Newton refinement of an event time with full steps from ``(t, y)`` (``k[0]`` holds ``f(t, y)``).
+
+    ``comp`` 0 is roll's angle (level ``level``), 1 its velocity (level 0). Returns the refined fraction of
+    the step and the number of steps taken; the state there is in ``z``.
+    """
+    for i in range(y.shape[0]):
+        kt[0, i] = k[0, i]
+    idx = r if comp == 0 else nd + r
+    th = theta
+    step(t, y, th * h, s, False, sys, lin, nd, r, kt, w, z, e)
+    n = 1
+    for _ in range(4):
+        g = (y[idx] - level) + (z[idx] - y[idx]) if comp == 0 else z[idx]
+        dg = kt[6, idx]
+        if dg == 0.0 or not np.isfinite(dg):
+            break
+        dth = -g / (dg * h)
+        if abs(dth) > 0.05:
+            break
+        new = th + dth
+        if new <= 0.0:
+            break
+        if abs(dth * h) <= 4e-16 * (abs(t) + abs(h)):
+            th = new
+            break
+        th = new
+        step(t, y, th * h, s, False, sys, lin, nd, r, kt, w, z, e)
+        n += 1
+    step(t, y, th * h, s, False, sys, lin, nd, r, kt, w, z, e)
+    return th, n + 1
+
+
+@njit(**_INNER)
+def _free(t, y, sys, lin, nd, r):
+    """The free force on roll at rest [1/s^2]: the linear terms and the roll's own, friction left out."""
+    return linear_roll(t, y, lin, nd, r) + free_force(t, y[r], sys)
+
+
+@njit(**_INNER)
+def _leaves(f, mf, at_barrier):
+    """+1/-1 where the free force ``f`` lets a rest go (Filippov's rule of the contact module), else 0."""
+    return rest_direction(f, mf, at_barrier)
+
+
+@njit(**_INNER)
+def _release(t, y, h, k, sys, lin, nd, r, mf, at_barrier, w, ta, tb):
+    """First ``theta`` in ``(ta, tb]`` of a held step at which the free force lets go (bisection on the dense
+    output, to round-off of the step): needs the rest to end at ``tb``. Returns ``(theta, direction)``."""
+    dense(k, h, y, tb, w)
+    d_end = _leaves(_free(t + tb * h, w, sys, lin, nd, r), mf, at_barrier)
+    for _ in range(200):
+        if (tb - ta) * abs(h) <= 2e-16 * max(abs(t), 1.0):
+            break
+        tm = 0.5 * (ta + tb)
+        dense(k, h, y, tm, w)
+        d = _leaves(_free(t + tm * h, w, sys, lin, nd, r), mf, at_barrier)
+        if d != 0.0:
+            tb = tm
+            d_end = d
+        else:
+            ta = tm
+    return tb, d_end
+
+
+@njit(**_INNER)
+def _push(a, n, row):
+    """Append a row to a growing table; returns the table and the new count."""
+    if n >= a.shape[0]:
+        b = np.empty((2 * a.shape[0], a.shape[1]))
+        for i in range(n):
+            for j in range(a.shape[1]):
+                b[i, j] = a[i, j]
+        a = b
+    for j in range(a.shape[1]):
+        a[n, j] = row[j]
+    return a, n + 1
+
+
+@njit(**_INNER)
+def _emit(out, je, t_eval, t, t_end, h, y, k, w, nd):
+    """Fill the requested output times in ``(t, t_end]`` from the dense output of the last step."""
+    while je < t_eval.shape[0] and t_eval[je] <= t_end:
+        th = min(max((t_eval[je] - t) / h, 0.0), 1.0) if h > 0.0 else 0.0
+        dense(k, h, y, th, w)
+        out[je, 0] = t_eval[je]
+        for i in range(2 * nd):
+            out[je, 1 + i] = w[i]
+        je += 1
+    return je
+
+
+@njit(**_INNER)
+def _emit_state(out, je, t_eval, t_end, y, nd):
+    """Fill the requested output times up to ``t_end`` with the state ``y`` (a step of length zero)."""
+    while je < t_eval.shape[0] and t_eval[je] <= t_end:
+        out[je, 0] = t_eval[je]
+        for i in range(2 * nd):
+            out[je, 1 + i] = y[i]
+        je += 1
+    return je
+
+
+@njit(**_INNER)
+def _impulse(y, nd, r, wq, v_new):
+    """Roll's velocity set to ``v_new`` by an impulse on roll alone: every other velocity moves by ``w`` times
+    roll's jump."""
+    dv = v_new - y[nd + r]
+    for i in range(nd):
+        if i != r:
+            y[nd + i] += wq[i] * dv
+    y[nd + r] = v_new
+
+
+@njit(**_JIT)
+def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
+    """Integrate one coupled trajectory from ``t0`` to ``t1`` with the engine's :class:`Options` ``opt``.
+
+    ``lin = (P, Q, R, A_m, B_m, W_cos, W_sin, w, omega)``: ``W (C, D, C_m)``, the memory's ``A_m``, ``B_m``,
+    the accelerations ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``, the
+    impulse direction ``w``; ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
+    Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters)``; ``out`` rows are
+    ``(t, x..., x'...)``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
+    ``(start, end, phi, kind)``, ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
+    """
+    wq = lin[7]
+    n = y_init.shape[0]
+    y = y_init.copy()
+    k = np.empty((7, n))
+    kt = np.empty((7, n))
+    k2 = np.empty((7, 2))
+    coef = np.empty((2, 5))
+    w = np.empty(n)
+    z = np.empty(n)
+    e = np.empty(n)
+    row = np.empty(1 + 2 * nd)
+    has_bar = sys[HASBAR] != 0.0
+    phib = sys[PHIB]
+    mf = sys[MF]
+    dense_all = opt.dense_all
+    watch_v = has_bar or mf != 0.0 or sys[QA] != 0.0 or np.isfinite(opt.cap_hi) or np.isfinite(opt.cap_lo)
+    hold_dt = sys[STUCKDT]
+
+    out = np.empty((1024, 1 + 2 * nd)) if dense_all else np.empty((t_eval.shape[0], 1 + 2 * nd))
+    imp = np.empty((64, 4))
+    stk = np.empty((16, 4))
+    n_out = n_imp = n_stk = np.int64(0)
+    nfev = nacc = nrej = work = 0
+    status = st.DONE
+
+    t = t0
+    s = 1.0 if y[nd + r] >= 0.0 else -1.0
+    action, at_barrier = start_action(y[r], y[nd + r], sys)
+    if dense_all:
+        row[0] = t
+        row[1:] = y[:2 * nd]
+        out, n_out = _push(out, n_out, row)
+    else:
+        n_out = _emit_state(out, n_out, t_eval, t0, y, nd)
+
+    held = False
+    hold_start = t
+    tail_end = -np.inf
+    need_f0 = True
+    h = 0.0
+    rejected = False
+
+    while True:
+        # ------------------------------------------------------------ impact at the barrier
+        if action == IMPACT:
+            action = NONE
+            v_minus = y[nd + r]
+            f = _free(t, y, sys, lin, nd, r)
+            v_plus, e_imp, outcome, tail = bounce(v_minus, n_imp, f, sys, opt.chatter_height)
+            y[r] = phib
+            _impulse(y, nd, r, wq, v_plus if outcome == FLY else 0.0)
+            imp, n_imp = _push(imp, n_imp, np.array([t, phib, v_minus, y[nd + r]]))
+            if dense_all:
+                row[0] = t
+                row[1:] = y[:2 * nd]
+                out, n_out = _push(out, n_out, row)
+            need_f0 = True
+            if outcome == FLY:
+                s = 1.0
+            else:
+                at_barrier = True
+                action = REST
+                if outcome == TAIL:
+                    # the closed-form tail of impacts: roll is held on the barrier over it (as the
+                    # one-degree-of-freedom engine holds it) and a stick is counted from its end
+                    tail_end = t + tail
+
+        # ------------------------------------------------------------ at rest: leave or hold
+        if action == REST:
+            action = NONE
+            y[nd + r] = 0.0
+            d = rest_direction(_free(t, y, sys, lin, nd, r), mf, at_barrier)
+            need_f0 = True
+            if d == 0.0:
+                held = True
+                hold_start = max(t, tail_end)
+            else:
+                at_barrier = False
+                s = d
+            tail_end = -np.inf
+        if action == CAPSIZE:
+            status = st.CAPSIZED
+            break
+        if t >= t1:
+            break
+        if work >= opt.max_work:
+            status = st.BUDGET
+            break
+
+        # ------------------------------------------------------------ one step (of flight, or held)
+        if need_f0:
+            rhs(t, y, s, held, sys, lin, nd, r, k[0])
+            nfev += 1
+            need_f0 = False
+            if h == 0.0:
+                h = initial_step(t, y, k[0], s, held, sys, lin, nd, r, opt.rtol, opt.atol, opt.max_step, w, k[1])
+                nfev += 1
+        hmax = opt.max_step
+        if held:
+            hmax = min(hmax, hold_dt, max(next_breakpoint(t, sys) - t, 1e-12))
+        hstep = opt.fixed_step if opt.fixed_step > 0.0 else min(h, hmax)
+        last = False
+        if t + hstep * (1.0 + 1e-9) >= t1:
+            hstep = t1 - t
+            last = True
+        step(t, y, hstep, s, held, sys, lin, nd, r, k, w, z, e)
+        nfev += 6
+        finite = True
+        for i in range(n):
+            if not (np.isfinite(z[i]) and np.isfinite(e[i])):
+                finite = False
+        err = 0.0
+        code = 1
+        if not finite:
+            h_new = 0.25 * hstep
+            code = st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0
+            hstep = h_new
+        else:
+            err = error_norm(y, z, e, opt.rtol, opt.atol)
+            if err > 1.0 and opt.fixed_step <= 0.0:
+                h_new = hstep * max(0.2, 0.9 * err ** -0.2)
+                code = st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0
+                hstep = h_new
+        work += 1
+        if code < 0:
+            status = code
+            break
+        if code == 0:
+            nrej += 1
+            h = hstep
+            rejected = True
+            continue
+        nacc += 1
+        t_new = t1 if last else t + hstep
+
+        if held:
+            # the rest ends where the free force leaves the friction band (tested at the quarter points too)
+            th_rel = 2.0
+            d_rel = 0.0
+            prev = 0.0
+            for th_s in (0.25, 0.5, 0.75, 1.0):
+                dense(k, hstep, y, th_s, w)
+                if _leaves(_free(t + th_s * hstep, w, sys, lin, nd, r), mf, at_barrier) != 0.0:
+                    th_rel, d_rel = _release(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w, prev, th_s)
+                    break
+                prev = th_s
+            t_stop = t_new if th_rel > 1.0 else t + th_rel * hstep
+            if not dense_all:
+                n_out = _emit(out, n_out, t_eval, t, t_stop, hstep, y, k, w, nd)
+            if th_rel > 1.0:
+                for i in range(n):
+                    y[i] = z[i]
+                    k[0, i] = k[6, i]
+            else:
+                dense(k, hstep, y, th_rel, w)
+                for i in range(n):
+                    y[i] = w[i]
+                need_f0 = True
+            y[nd + r] = 0.0
+            t = t_stop
+            if dense_all:
+                row[0] = t
+                row[1:] = y[:2 * nd]
+                out, n_out = _push(out, n_out, row)
+            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
+            h = hstep * (min(factor, 1.0) if rejected else factor)
+            rejected = False
+            if th_rel <= 1.0 or t >= t1:
+                kind = STICK_BARRIER if at_barrier else STICK_FRICTION
+                if t > hold_start and (mf > 0.0 or kind == STICK_BARRIER):
+                    stk, n_stk = _push(stk, n_stk, np.array([hold_start, t, y[r], kind]))
+                if th_rel <= 1.0:
+                    held = False
+                    at_barrier = False
+                    s = d_rel
+            continue
+
+        # events of roll inside the accepted step, on its dense output
+        _roll_coefficients(k, hstep, y, nd, r, k2, coef)
+        th_ev, ev_act, ev_comp, ev_level = find_event(coef, z[r], z[nd + r], watch_v, s, has_bar, phib,
+                                                      opt.cap_hi, opt.cap_lo, s, False)
+        if ev_act == NONE:
+            if not dense_all:
+                n_out = _emit(out, n_out, t_eval, t, t_new, hstep, y, k, w, nd)
+            t = t_new
+            for i in range(n):
+                y[i] = z[i]
+                k[0, i] = k[6, i]
+            if dense_all:
+                row[0] = t
+                row[1:] = y[:2 * nd]
+                out, n_out = _push(out, n_out, row)
+            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
+            if rejected:
+                factor = min(factor, 1.0)
+            rejected = False
+            h = hstep * factor
+            continue
+
+        th, n_ref = _refine(t, y, hstep, th_ev, ev_comp, ev_level, s, sys, lin, nd, r, k, kt, w, z, e)
+        nfev += 6 * n_ref
+        t_ev = t + th * hstep
+        if not dense_all:
+            n_out = _emit(out, n_out, t_eval, t, t_ev, hstep, y, k, w, nd)
+        t = t_ev
+        for i in range(n):
+            y[i] = z[i]
+        if ev_comp == 0:
+            y[r] = ev_level
+        else:
+            y[nd + r] = 0.0
+        rejected = False
+        h = hstep
+        need_f0 = True
+        work += 1
+        if dense_all:
+            row[0] = t
+            row[1:] = y[:2 * nd]
+            out, n_out = _push(out, n_out, row)
+        action = ev_act
+
+    counters = np.array([nfev, nacc, nrej, work], dtype=np.int64)
+    return out, n_out, imp, n_imp, stk, n_stk, status, t, counters

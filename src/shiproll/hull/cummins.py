@@ -1,0 +1,185 @@
+"""Cummins' equations from a hull and its loading condition: the coupled time-domain model of the ship.
+
+The boundary-element solver (Capytaine) gives ``A(w)``, ``B(w)`` and the wave excitation of the free dofs on a
+frequency grid and ``A_inf`` at infinite frequency; the radiation memory is fitted as a state-space system
+(:class:`shiproll.coupled.Memory`); the hydrostatics give the stiffness and the large-angle GZ curve; Ikeda's method
+gives roll's viscous damping (linear and quadratic, no wave part: the memory carries it). The result is a
+:class:`shiproll.coupled.CoupledModel` for :func:`shiproll.coupled.simulate`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .._validation import positive_float
+from ..constants import G
+from .seakeeping import BEAM_SEA_DOFS, _matrix, check_dofs, hydrodynamics, hydrostatic_stiffness, mass_matrix
+
+#: the default frequencies of the BEM solution: this many, evenly spaced over DEFAULT_BAND times sqrt(g / T)
+DEFAULT_FREQUENCIES = 60
+DEFAULT_BAND = (0.05, 3.0)
+
+
+def infinite_frequency_added_mass(hull, *, kg, dofs, draught=None, lid=True, rho=1025.0, g=G, refine=None,
+                                  omega_max=None):
+    """``A_inf`` of the free dofs about G [kg, kg m, kg m^2], from Capytaine's radiation problems at infinite
+    frequency (deep water), as a square array over ``dofs``.
+
+    The matrix is symmetric in theory; a panel method's is not quite (on a coarse mesh the couplings differ by
+    several per cent). It is returned as the solver gives it.
+
+    Examples
+    --------
+    >>> from shiproll.hull import Hull
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> a = infinite_frequency_added_mass(box, kg=1.0, dofs=("sway", "roll"), lid=False)
+    >>> [f"{v:.4g}" for v in a.ravel()]          # kg, kg m, kg m, kg m^2
+    ['1.008e+04', '430.1', '150.9', '3.898e+04']
+    """
+    from .bem import _capytaine, body
+
+    cpt = _capytaine()
+    dofs = check_dofs(dofs)
+    T = hull._resolve_draught(draught, None, rho)
+    b, _ = body(hull, kg=kg, draught=T, lid=lid, dofs=[d.capitalize() for d in dofs], refine=refine,
+                omega_max=omega_max, g=g)
+    solver = cpt.BEMSolver()
+    out = np.zeros((len(dofs), len(dofs)))
+    for j, d in enumerate(dofs):
+        res = solver.solve(cpt.RadiationProblem(body=b, radiating_dof=d.capitalize(), omega=np.inf, rho=rho, g=g),
+                           keep_details=False)
+        for i, di in enumerate(dofs):
+            out[i, j] = res.added_masses[di.capitalize()]
+    return out
+
+
+def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, draught=None, omegas=None,
+                  heading=math.pi / 2, springs=None, dampers=None, damping="ikeda", roll_amplitude=(0.05, 0.35),
+                  speed=0.0, bilge_keels=None, tol=None, max_order=None, fit_inf=True, rho=1025.0, g=G, nu=1.14e-6,
+                  lid=True,
+                  refine=None, cache=True, cache_dir=None, n_threads=None, progress=True):
+    """The coupled time-domain model of a hull: Cummins' equations with nonlinear roll.
+
+    Parameters
+    ----------
+    hull : Hull
+    kg : float
+        Height of G above the keel [m].
+    kxx, kyy, kzz : float
+        Dry radii of gyration about G [m] (``kyy``, ``kzz`` where pitch, yaw are free).
+    free : sequence of str
+        The free dofs (default sway, heave and roll; ``shiproll.coupled.DOFS`` for all six).
+    draught : float, optional
+        [m]; default the hull's design draught.
+    omegas : array_like, optional
+        BEM frequencies [rad/s] for the memory and the wave excitation; default
+        ``DEFAULT_FREQUENCIES`` evenly over ``DEFAULT_BAND`` times ``sqrt(g / T)``. They must reach where the damping
+        has died away.
+    heading : float or array_like
+        Wave headings [rad] of the excitation table (``pi/2``: beam seas from starboard).
+    springs, dampers : dict or matrix, optional
+        Linear springs [N/m, N m/rad] and dampers [N s/m, N m s] on the free dofs (a flume's sway springs).
+    damping : {"ikeda", "none"}
+        Ikeda's viscous roll damping (friction, eddy, lift, bilge keels; linear and quadratic parts fitted over
+        ``roll_amplitude`` [rad] at the natural roll frequency) or potential flow alone.
+    speed, bilge_keels, nu
+        As in :func:`shiproll.hull.ikeda`.
+    tol, max_order
+        The memory fit's error and highest order per kernel (:meth:`shiproll.coupled.Memory.fit`).
+    fit_inf : bool
+        Let each kernel's fit correct the BEM's ``A_inf`` to the value that makes the panel method's ``A(w)``, ``B(w)``
+        best fit a causal memory (``estimate_inf`` of :func:`shiproll.coupled.fit_kernel`; the corrections are in
+        ``memory.report()``). False keeps Capytaine's ``A_inf`` as it is.
+    rho, g, lid, refine, cache, cache_dir, n_threads, progress
+        As in :func:`shiproll.hull.seakeeping.hydrodynamics`.
+
+    Returns
+    -------
+    shiproll.coupled.CoupledModel
+        With ``excitation`` (per unit wave amplitude) and the large-angle GZ curve; ``memory.report()`` gives the
+        fit's order and errors per kernel.
+
+    Examples
+    --------
+    A coarse box barge free in sway, heave and roll (44 wetted panels, 20 frequencies):
+
+    >>> import numpy as np
+    >>> from shiproll.hull import Hull, cummins_model
+    >>> box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(6, 4, 3))
+    >>> m = cummins_model(box, kg=1.0, kxx=1.6, omegas=np.linspace(0.2, 2.8, 20), lid=False, cache=False,
+    ...                   progress=False)
+    >>> m.dofs, m.memory.order > 0, round(m.natural_roll_frequency, 3)      # rad/s
+    (('sway', 'heave', 'roll'), True, 1.525)
+    """
+    from ..coupled import CoupledModel, Memory
+    from ..coupled.memory import DEFAULT_MAX_ORDER, DEFAULT_TOLERANCE
+    from ..model import GZCurve
+    from .rollmodel import check_bilge_keels, check_speed, gz_angles, ikeda_damping
+
+    if damping not in ("ikeda", "none"):
+        raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
+    free = check_dofs(free, "free")
+    if "roll" not in free:
+        raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
+    kg = positive_float("kg", kg)
+    T = hull._resolve_draught(draught, None, rho)
+    hull = hull if hull.draught == T else hull.at_draught(T)
+    hyd = hull.hydrostatics(draught=T, kg=kg, rho=rho, g=g)
+    mass = float(hyd.displacement)
+    if omegas is None:
+        omegas = np.linspace(*DEFAULT_BAND, DEFAULT_FREQUENCIES) * math.sqrt(g / T)
+    omegas = np.sort(np.asarray(omegas, float))
+    M = mass_matrix(mass, kxx=kxx, kyy=kyy, kzz=kzz, dofs=free).values
+    C = hydrostatic_stiffness(hull, kg=kg, draught=T, rho=rho, g=g, dofs=free).values + _matrix(springs, free, "springs")
+    D = _matrix(dampers, free, "dampers")
+    hydro = hydrodynamics(hull, omegas, kg=kg, draught=T, heading=heading, dofs=free, lid=lid, rho=rho, g=g,
+                          refine=refine, cache=cache, cache_dir=cache_dir, n_threads=n_threads, progress=progress)
+    bad = ~np.isfinite(hydro.added_mass.values).all(axis=(1, 2)) | ~np.isfinite(hydro.radiation_damping.values).all(
+        axis=(1, 2))
+    if bad.any():
+        raise ValueError(f"the BEM gave no finite coefficients at {np.round(omegas[bad], 4).tolist()} rad/s; "
+                         "leave those frequencies out (omegas=)")
+    a_inf = infinite_frequency_added_mass(hull, kg=kg, dofs=free, draught=T, lid=lid, rho=rho, g=g, refine=refine,
+                                          omega_max=float(omegas.max()))
+    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
+    # as the panel method gives them: reciprocity makes A and B symmetric only as the mesh converges, and the time
+    # domain is to answer as the frequency domain on the same coefficients does
+    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    memory = Memory.fit(omegas, A, B, a_inf, free, tol=DEFAULT_TOLERANCE if tol is None else tol,
+                        max_order=DEFAULT_MAX_ORDER if max_order is None else max_order, estimate_inf=bool(fit_inf))
+    a_inf = a_inf + memory.correction
+    gzt = hull.gz_table(gz_angles(), draught=T, kg=kg, rho=rho)
+    ang, gzv = gzt.heel_angle.values, gzt.gz.values.copy()
+    gzv[0] = 0.0
+    curve = GZCurve(ang, gzv)
+    model = CoupledModel(free, mass=M, added_mass=a_inf, stiffness=C, displacement=mass, damping=D, memory=memory,
+                         gz=curve, excitation=hydro.excitation_force, g=g, name=hull.name)
+    if damping == "ikeda":
+        r = free.index("roll")
+        w_n = _roll_frequency(model, omegas, A)
+        amp = np.linspace(*roll_amplitude, 8) if np.size(roll_amplitude) == 2 else np.atleast_1d(roll_amplitude)
+        _, b1, b2 = ikeda_damping(hull, w_n, amp, 0.0, speed=check_speed(speed, hull.length, g), kg=kg,
+                                  bilge_keels=check_bilge_keels(bilge_keels), rho=rho, nu=nu, g=g)
+        D = D.copy()
+        D[r, r] += b1
+        from dataclasses import replace
+
+        model = replace(model, damping=D, roll_quadratic_damping=b2)
+    return model
+
+
+def _roll_frequency(model, omegas, A):
+    """The natural roll frequency with the added inertia at that frequency, ``I_eff`` iterated [rad/s]."""
+    r = model.roll_index
+    w = model.natural_roll_frequency
+    for _ in range(50):
+        a = np.array([[np.interp(w, omegas, A[:, i, j]) for j in range(A.shape[2])] for i in range(A.shape[1])])
+        i_eff = 1.0 / np.linalg.inv(model.mass + a)[r, r]
+        w_new = math.sqrt(model.displacement * model.g * model.gm / i_eff)
+        if abs(w_new - w) <= 1e-8 * w_new:
+            return w_new
+        w = w_new
+    return w
