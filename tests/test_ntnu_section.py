@@ -165,7 +165,7 @@ def test_the_comparison_plot(ex):
     fig = rao_comparison({"A": ds, "B": ds}, {"A": meas, "B": meas}, transient_band=(4.8, 5.2))
     amp, ph = fig.axes[0], fig.axes[2]   # row by row: amplitudes, then phases
     assert len(fig.axes) == 4 and amp.get_yscale() == "log"
-    labels = [t.get_text() for t in amp.get_legend().get_texts()]
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]   # one legend under both columns
     assert {"predicted", "a", "b", "bars: +-10 % systematic", "transient in the flume"} <= set(labels)
     assert ph.get_ylim() == (-180.0, 180.0) and ph.get_ylabel() == "roll phase [deg]"
     assert len(amp.patches) >= 1  # the shaded transient band

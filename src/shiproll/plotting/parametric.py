@@ -37,7 +37,7 @@ def mathieu_chart(chart, points=None, ax=None, title=None, label_speed=True):
     h = chart["modulation"].values
     expo = np.where(chart["stable"].values.astype(bool), np.nan, chart["floquet_exponent"].values)
     mesh = ax.pcolormesh(r, h, expo.T, shading="nearest", cmap="Reds", vmin=0.0)
-    fig.colorbar(mesh, ax=ax, label="growth rate per unit $\\omega_n t$")
+    fig.colorbar(mesh, ax=ax, label="growth rate per unit $\\omega_n t$ [1]")
     ax.contour(r, h, chart["stable"].values.T.astype(float), levels=[0.5], colors="k", linewidths=0.8)
     if points is not None:
         ratio = points["frequency_ratio"].values
@@ -57,8 +57,8 @@ def mathieu_chart(chart, points=None, ax=None, title=None, label_speed=True):
         ax.legend(loc="upper left", fontsize="small", frameon=False)
     ax.set_xlim(r.min(), r.max())
     ax.set_ylim(h.min(), h.max())
-    ax.set_xlabel("frequency ratio $\\omega_e / \\omega_n$")
-    ax.set_ylabel("modulation $h = \\Delta GM / GM$")
+    ax.set_xlabel("frequency ratio $\\omega_e / \\omega_n$ [1]")
+    ax.set_ylabel("modulation $h = \\Delta GM / GM$ [1]")
     zeta = chart.attrs.get("zeta")
     ax.set_title(title if title is not None else (f"Mathieu chart, zeta = {zeta:g}" if zeta is not None else ""))
     return fig
@@ -89,11 +89,12 @@ def risk_polar(risk, ax=None, title=None):
     expo = np.where(risk["stable"].values == 0, risk["floquet_exponent"].values, np.nan)
     theta, rad = np.meshgrid(mu, kn)
     ax.set_theta_zero_location("S")  # following seas (mu = 0) at the bottom, head seas at the top
-    mesh = ax.pcolormesh(theta, rad, expo, shading="nearest", cmap="Reds", vmin=0.0)
+    top = float(np.nanmax(expo)) if np.isfinite(expo).any() else 1.0  # all stable: an empty scale from zero
+    mesh = ax.pcolormesh(theta, rad, expo, shading="nearest", cmap="Reds", vmin=0.0, vmax=max(top, 1e-12))
     ax.scatter(theta[risk["stable"].values == 1], rad[risk["stable"].values == 1], s=6, color="0.6",
                label="stable")
-    fig.colorbar(mesh, ax=ax, label="growth rate per unit $\\omega_n t$", shrink=0.8)
+    fig.colorbar(mesh, ax=ax, label="growth rate per unit $\\omega_n t$ [1]", shrink=0.8)
     ax.set_ylim(0.0, max(float(kn.max()), 1e-9))
-    ax.set_xlabel("wave heading (head seas at the top); radius: speed [kn]")
+    ax.set_xlabel("wave heading [deg], head seas at the top\nradius: ship speed [kn]", fontsize="small")
     ax.set_title(title if title is not None else "parametric roll risk")
     return fig

@@ -124,11 +124,15 @@ def peak_marks(ds, omega_max):
 
 
 def scalogram(ds, ax=None, title=None, cmap="viridis"):
-    """Magnitude of a scalogram (from :func:`shiproll.analysis.scalogram`) over time and pseudo-period."""
+    """Magnitude of a scalogram (from :func:`shiproll.analysis.scalogram`) over time and pseudo-period.
+
+    The colour bar carries the record's units (``scalogram(..., units=)``), or says they are the record's.
+    """
     fig, ax = _axes(ax, figsize=(7.0, 3.6))
     mesh = ax.pcolormesh(ds.time.values, ds.pseudo_period.values, ds.magnitude.values, shading="auto", cmap=cmap,
                          rasterized=True)
-    fig.colorbar(mesh, ax=ax, label="|coefficient|")
+    unit = ds.magnitude.attrs.get("units", "same as signal")
+    fig.colorbar(mesh, ax=ax, label=f"|wavelet coefficient| [{'as the record' if unit == 'same as signal' else unit}]")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("pseudo-period [s]")
     if title:
@@ -178,7 +182,7 @@ def restitution(speed, e, law=None, ax=None, title=None, scatter=None):
         if scatter:
             ax.fill_between(v, ev - scatter, ev + scatter, color="C3", alpha=0.15, lw=0, label="+/- scatter")
     ax.set_xlabel("impact speed |v-| [rad/s]")
-    ax.set_ylabel("coefficient of restitution e")
+    ax.set_ylabel("coefficient of restitution e [1]")
     ax.legend(loc="lower left", fontsize="small", frameon=False)
     if title:
         ax.set_title(title)

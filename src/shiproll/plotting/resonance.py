@@ -167,8 +167,9 @@ def traces(ds, title=None):
             ax.plot(t, x * size / peak, color=color, lw=0.9, label=label)
         ax.plot(t, roll, color="C0", lw=1.2, label="roll angle [deg]")
         ax.set_title(f"omega = {float(tr['trace_omega']):.4g} rad/s", fontsize="small")
-        ax.set_ylabel("[deg]")
-    axes[0, 0].legend(fontsize="x-small", ncol=3, loc="upper right")
+        ax.set_ylabel("roll angle [deg]")
     axes[-1, 0].set_xlabel("time since the start of the analysed cycles [s]")
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize="x-small",
+               frameon=False)  # under the panels, over no trace
     fig.suptitle(title or "moment, roll and acceleration over the last cycles")
     return fig

@@ -84,6 +84,9 @@ def rao_comparison(predicted, measured, *, transient_band=None, uncertainty=0.10
     else:
         axes = np.asarray(ax).reshape(2, len(cases))
         fig = axes[0, 0].figure
+    # one marker per group over all cases, so that one legend under the panels serves every column
+    order = list(dict.fromkeys(g for c in cases for g in measured[c].get("group", ["measured"] *
+                                                                        len(measured[c]["omega"]))))
     for j, case in enumerate(cases):
         ds, meas = predicted[case], measured[case]
         amp_ax, ph_ax = axes[0, j], axes[1, j]
@@ -96,9 +99,9 @@ def rao_comparison(predicted, measured, *, transient_band=None, uncertainty=0.10
         mr = np.asarray(meas["rao"], float)
         mp = _wrapped(k * np.asarray(meas["phase"], float), half)
         groups = list(meas.get("group", ["measured"] * mw.size))
-        for n, g in enumerate(dict.fromkeys(groups)):
+        for g in dict.fromkeys(groups):
             sel = np.array([x == g for x in groups])
-            marker, face = _MARKERS[n % len(_MARKERS)]
+            marker, face = _MARKERS[order.index(g) % len(_MARKERS)]
             err = uncertainty * mr[sel] if uncertainty else None
             amp_ax.errorbar(mw[sel], mr[sel], yerr=err, fmt=marker, ms=4.5, color="C3", mfc=face, capsize=2,
                             lw=0.8, label=g)
@@ -119,7 +122,12 @@ def rao_comparison(predicted, measured, *, transient_band=None, uncertainty=0.10
             ph_ax.set_yticks([-180, -90, 0, 90, 180])
         for ax in (amp_ax, ph_ax):
             ax.grid(True, lw=0.3, alpha=0.6)
-        amp_ax.legend(fontsize="small", frameon=False, loc="lower left")
+    handles = {}
+    for a in axes[0]:
+        for h, lab in zip(*a.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(handles.values(), handles.keys(), loc="outside lower center", ncols=min(len(handles), 3),
+               fontsize="small", frameon=False)  # under the panels, over no point
     if title:
         fig.suptitle(title, fontsize="medium")
     return fig

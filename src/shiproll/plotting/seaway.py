@@ -12,6 +12,14 @@ from ._axes import angle_scale, axes, legend_below
 __all__ = ["exceedance_curve"]
 
 
+def _duration(seconds):
+    """An exposure as people say it: ``"3 h"``, ``"20 min"``, ``"45 s"``."""
+    for size, unit in ((3600.0, "h"), (60.0, "min")):
+        if seconds >= size:
+            return f"{seconds / size:.3g} {unit}"
+    return f"{seconds:.3g} s"
+
+
 def exceedance_curve(st, ax=None, degrees=True, title=None):
     """Probability of exceeding each roll angle within the exposure, with confidence bands.
 
@@ -53,8 +61,7 @@ def exceedance_curve(st, ax=None, degrees=True, title=None):
     ax.set_yscale("log")
     ax.set_ylim(floor, 1.5)
     ax.set_xlabel(f"roll angle [{unit}]")
-    hours = float(st.exposure) / 3600.0
-    ax.set_ylabel(f"P(|roll| > angle) in {hours:.3g} h")
+    ax.set_ylabel(f"P(|roll| > angle) within {_duration(float(st.exposure))} [1]")
     ax.set_title(title or f"exceedance within the exposure, {int(n)} realisations")
     legend_below(ax, ncols=3)
     return fig

@@ -76,7 +76,7 @@ def sea_states(ds):
     ax.set_yticks(range(hs.size), [f"{h:g}" for h in hs])
     ax.set_xlabel("Tz [s]")
     ax.set_ylabel("Hs [m]")
-    fig.colorbar(mesh, ax=ax, label="C_S (probability within the exposure)")
+    fig.colorbar(mesh, ax=ax, label="C_S, probability within the exposure [1]")
     ax.set_title(f"dead-ship level 2: C = {float(ds.dead_ship_index):.4g} "
                  f"[{float(ds.dead_ship_index_lower):.3g}, {float(ds.dead_ship_index_upper):.3g}]", fontsize="medium")
     return fig

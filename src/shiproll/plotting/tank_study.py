@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from ._axes import axes as _axes
+from ._axes import legend_below
 
 _COLOURS = {-40: "#1f77b4", -30: "#ff7f0e", -20: "#2ca02c", -10: "#d62728"}
 
@@ -38,7 +39,7 @@ def outcome_map(ds, axes=None, title=None, legend=True):
     axes : sequence of 3 Axes, optional
     title : str, optional
     legend : bool
-        Draw the legend in the lowest axes (False: leave it to the caller, e.g. one legend for a grid).
+        Draw the legend under the lowest axes (False: leave it to the caller, e.g. one legend for a grid).
 
     A triangle above the top axes marks the first level at which the run from rest capsizes.
 
@@ -71,15 +72,15 @@ def outcome_map(ds, axes=None, title=None, legend=True):
         axes[2].plot(x, np.degrees(np.where(cap, np.nan, row.peak_angle.values)), "-", color=colour,
                      lw=1.6 if free else 1.2, label=name)
     axes[0].set_ylim(-0.03, 1.12)
-    axes[0].set_ylabel("capsizing\ninitial conditions")
-    axes[1].set_ylabel("impacts per\nwave period")
+    axes[0].set_ylabel("fraction of initial\nconditions capsizing [1]")
+    axes[1].set_ylabel("impacts per\nwave period [1]")
     axes[2].set_ylabel("peak roll [deg]")
     axes[2].set_xlabel(f"principal moment amplitude F [{ds.level.attrs.get('units', '1/s^2')}]")
     for i, a in enumerate(axes):
         _marks(a, ds, label=(i == 2))
         a.grid(alpha=0.3)
     if legend:
-        axes[2].legend(fontsize=7, ncols=2, loc="upper left", frameon=False)
+        legend_below(axes[2], ncols=3)  # under the axes, over no curve
     if title:
         axes[0].set_title(title)
     return fig
