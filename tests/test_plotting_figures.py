@@ -72,6 +72,28 @@ def test_the_gz_figure_fits():
     assert not _inside(fig) and math.isclose(fig.axes[0].get_xlim()[1], 189.0, rel_tol=0.05)
 
 
+def test_the_checks_see_a_unitless_label_an_offset_and_a_legend_over_the_data():
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(4.0, 3.0), constrained_layout=True)
+    x = np.linspace(0.0, 1.0, 50)
+    ax.plot(x, 1.0 + 1e-6 * x, label="nearly constant")
+    ax.set_xlabel("time")
+    ax.legend(loc="center")
+    assert _axis_problems(fig) == ["axes 0: x label 'time' without a unit in brackets",
+                                   "axes 0: y axis numbered but unlabelled"]
+    assert _additive_offsets(fig) and "data points under the legend" in _legend_overlaps(fig)[0]
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("roll angle [rad]")
+    ax.ticklabel_format(axis="y", useOffset=False)
+    ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0))
+    assert not _axis_problems(fig) and not _additive_offsets(fig) and not _legend_overlaps(fig)
+    ax.imshow(np.eye(3), extent=(0, 1, 0, 1), aspect="auto")
+    ax.legend(loc="center")
+    assert any("over an image" in b for b in _legend_overlaps(fig))
+    plt.close(fig)
+
+
 def test_the_overhang_check_sees_a_clipped_title():
     import matplotlib.pyplot as plt
 
@@ -511,7 +533,21 @@ def _legend_overlaps(fig):
                 for ax in over for p in _data_points(ax))
         if n:
             bad.append(f"{'axes ' if k != 'figure' else ''}{k}: {n} data points under the legend")
+        if any(im.get_window_extent().overlaps(box) for ax in over for im in ax.images):
+            bad.append(f"{'axes ' if k != 'figure' else ''}{k}: the legend over an image (a map, every cell data)")
+        texts = [t for ax in over for t in _texts(ax) if t.get_window_extent().overlaps(box)]
+        if texts:
+            bad.append(f"{'axes ' if k != 'figure' else ''}{k}: the legend over {[t.get_text() for t in texts]}")
     return bad
+
+
+def _texts(ax):
+    """The labels of ``ax`` a legend must leave readable: tick labels, axis labels, titles."""
+    from matplotlib.text import Text
+
+    out = [ax.xaxis.label, ax.yaxis.label, *ax.get_xticklabels(), *ax.get_yticklabels()]
+    out += [c for c in ax.get_children() if isinstance(c, Text)]  # the titles and any text written in the axes
+    return [t for t in out if t.get_visible() and t.get_text()]
 
 
 def _additive_offsets(fig):

@@ -37,5 +37,21 @@ def portrait_labels(ax, k, unit, barrier_angle, title):
 
 
 def legend_below(ax, ncols=4):
-    """A frameless legend under the axes."""
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize="small", frameon=False, ncols=ncols)
+    """A frameless legend under the axes, clear of its tick labels and x label.
+
+    The gap is measured in points from the tick and label sizes (call it after ``set_xlabel``), so the legend
+    keeps clear of the label however short the axes is.
+    """
+    import matplotlib as mpl
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.transforms import ScaledTranslation
+
+    rc = mpl.rcParams
+    ticks = rc["xtick.major.size"] + rc["xtick.major.pad"] + 1.25 * FontProperties(
+        size=rc["xtick.labelsize"]).get_size_in_points()
+    label = ax.xaxis.label
+    lines = label.get_text().count("\n") + 1 if label.get_text() else 0
+    gap = ticks + (rc["axes.labelpad"] + 1.25 * label.get_size() * lines if lines else 0.0) + 2.0
+    below = ax.transAxes + ScaledTranslation(0.0, -gap / 72.0, ax.figure.dpi_scale_trans)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below, fontsize="small", frameon=False,
+              ncols=ncols, borderaxespad=0.0)

@@ -60,7 +60,8 @@ def basin_map(ds, ax=None, title=None, mark_attractors=True):
                     ms=6, mfc=palette[a % len(palette)], mec="w", mew=1.5, ls="none")
     ax.set_xlabel("initial roll angle [deg]")
     ax.set_ylabel("initial roll velocity [rad/s]")
-    ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.8)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False,
+              borderaxespad=0.0)  # beside the map, over no cell
     if title:
         ax.set_title(title)
     return fig

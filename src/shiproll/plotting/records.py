@@ -69,11 +69,11 @@ def time_history(t, phi, ax=None, title=None, degrees=True, barrier_angle=None):
     fig, ax = _axes(ax)
     k, unit = _scale(degrees)
     ax.plot(t, k * np.asarray(phi, dtype=float), lw=0.8, color="C0", label="roll angle")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel(f"roll angle [{unit}]")
     if barrier_angle is not None:
         ax.axhline(k * barrier_angle, color="k", lw=1.2, ls="--", label="barrier")
         _legend_below(ax)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"roll angle [{unit}]")
     ax.margins(x=0)
     if title:
         ax.set_title(title, loc="left", fontsize="medium")
@@ -185,5 +185,5 @@ def restitution(speed, e, law=None, ax=None, title=None, scatter=None):
     ax.set_ylabel("coefficient of restitution e [1]")
     ax.legend(loc="lower left", fontsize="small", frameon=False)
     if title:
-        ax.set_title(title)
+        ax.set_title(title, loc="left", fontsize="medium")
     return fig

@@ -53,7 +53,7 @@ def exceedance_curve(st, ax=None, degrees=True, title=None):
     rp, rlo, rhi = (st[n].values for n in ("rate_probability", "rate_probability_lower", "rate_probability_upper"))
     ax.plot(a, np.maximum(rp, floor), "-", color="C1", lw=1.0, label="from the Poisson rate")
     ax.fill_between(a, np.maximum(rlo, floor), np.maximum(rhi, floor), facecolor="none", edgecolor="C1", hatch="///",
-                    lw=0, alpha=0.6)
+                    lw=0, alpha=0.6, label=f"Poisson rate, {level} % band")
     cap = float(st.capsize_event_probability)
     clo, chi = float(st.capsize_event_probability_lower), float(st.capsize_event_probability_upper)
     ax.axhspan(max(clo, floor), chi, color="C3", alpha=0.12, lw=0)
@@ -63,5 +63,5 @@ def exceedance_curve(st, ax=None, degrees=True, title=None):
     ax.set_xlabel(f"roll angle [{unit}]")
     ax.set_ylabel(f"P(|roll| > angle) within {_duration(float(st.exposure))} [1]")
     ax.set_title(title or f"exceedance within the exposure, {int(n)} realisations")
-    legend_below(ax, ncols=3)
+    legend_below(ax, ncols=2)
     return fig

@@ -69,9 +69,9 @@ def sea_states(ds):
                          cmap="Reds", vmin=0.0, vmax=1.0)
     for i in range(hs.size):
         for j in range(tz.size):
-            if w[i, j] > 0:
+            if w[i, j] > 0:  # white on the dark cells, black on the light ones
                 ax.text(j, i, f"{cs[i, j]:.3g}\n[{lo[i, j]:.2g}, {hi[i, j]:.2g}]\nW {w[i, j]:.3g}", ha="center",
-                        va="center", fontsize="x-small")
+                        va="center", fontsize="x-small", color="w" if cs[i, j] > 0.55 else "k")
     ax.set_xticks(range(tz.size), [f"{t:g}" for t in tz])
     ax.set_yticks(range(hs.size), [f"{h:g}" for h in hs])
     ax.set_xlabel("Tz [s]")

@@ -101,21 +101,25 @@ def band_chart(rows, ax=None, title=None):
     --------
     >>> fig = band_chart(rows)   # doctest: +SKIP
     """
-    fig, ax = _axes(ax, (6.8, 0.32 * len(rows) + 1.2))
-    labels = []
+    fig, ax = _axes(ax, (6.8, 0.32 * len(rows) + 1.6))
+    labels, band_label = [], "one impact per period"
     for y, r in enumerate(rows):
         v, f = r["variant"], r["fit"]
         for law in r["laws"]:
             for e in law["edges"]:
                 ax.barh(y, e["upper"] - e["lower"], left=e["lower"], height=0.6 / len(r["laws"]) ** 0.5,
                         color="#9ecae1" if not v.hypothesis else "white", edgecolor="#3182bd",
-                        hatch="//" if v.hypothesis else None, alpha=0.8 if len(r["laws"]) > 1 else 1.0)
-        ax.errorbar(f.level, y, xerr=f.level_sd, fmt="o", color="k", ms=4, capsize=2)
+                        hatch="//" if v.hypothesis else None, alpha=0.8 if len(r["laws"]) > 1 else 1.0,
+                        label=band_label)
+                band_label = "_band"  # one legend entry for all bars
+        ax.errorbar(f.level, y, xerr=f.level_sd, fmt="o", color="k", ms=4, capsize=2,
+                    label="_level" if labels else "calibrated level, +/- one s.e.")
         labels.append(("HYPOTHESIS: " if v.hypothesis else "") + v.label)
     ax.set_yticks(range(len(rows)), labels, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("principal moment amplitude F [1/s^2]")
     ax.grid(alpha=0.3, axis="x")
+    legend_below(ax, ncols=2)
     if title:
         ax.set_title(title)
     return fig
