@@ -10,6 +10,8 @@ import numpy as np
 
 from ._axes import axes
 
+__all__ = ["basin_map", "bifurcation_diagram", "erosion_curve"]
+
 _SPECIAL = {-3: ("beyond barrier", "#d9d9d9"), -2: ("undecided", "#ffffff"), -1: ("capsize", "#303030")}
 
 

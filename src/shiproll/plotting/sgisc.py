@@ -12,15 +12,18 @@ from __future__ import annotations
 import math
 
 from ..constants import KNOT
+from ._axes import axes as _axes
 
 __all__ = ["check1_cases", "check2_speeds", "sea_states", "weather_criterion"]
 
 
-def weather_criterion(ds):
-    """GZ over heel with the levers lw1, lw2 and the areas a and b of the weather criterion shaded."""
-    import numpy as np
+def weather_criterion(ds, ax=None):
+    """GZ over heel with the levers lw1, lw2 and the areas a and b of the weather criterion shaded.
 
-    import matplotlib.pyplot as plt
+    ``ds`` is the dataset of :func:`shiproll.sgisc.weather_criterion`; ``ax`` an Axes to draw in (a new figure
+    when None). Returns the figure.
+    """
+    import numpy as np
 
     phi, gz = ds["heel_angle"].values, ds["gz"].values
     phi = np.concatenate([-phi[:0:-1], phi])
@@ -31,7 +34,7 @@ def weather_criterion(ds):
     start = th0 - th1 if np.isfinite(th0) else -th1
     thc = float(ds.second_intercept_angle)
     lo, hi = math.degrees(start) - 5.0, min(90.0, math.degrees(max(th2, thc if np.isfinite(thc) else th2)) + 10.0)
-    fig, ax = plt.subplots(figsize=(7.0, 4.2), constrained_layout=True)
+    fig, ax = _axes(ax, (7.0, 4.2))
     deg = np.degrees(phi)
     keep = (deg >= lo) & (deg <= hi)
     ax.plot(deg[keep], gz[keep], color="k", label="GZ")
@@ -55,16 +58,18 @@ def weather_criterion(ds):
     return fig
 
 
-def sea_states(ds):
-    """C_S of each sea state of the scatter diagram, with its bounds and weight written in the cell."""
-    import numpy as np
+def sea_states(ds, ax=None):
+    """C_S of each sea state of the scatter diagram, with its bounds and weight written in the cell.
 
-    import matplotlib.pyplot as plt
+    ``ds`` is the dataset of :func:`shiproll.sgisc.dead_ship_level2`; ``ax`` an Axes to draw in (a new figure
+    sized to the diagram when None). Returns the figure.
+    """
+    import numpy as np
 
     hs, tz = ds["hs"].values, ds["tz"].values
     cs, lo, hi, w = (ds[n].values for n in ("short_term_index", "short_term_index_lower", "short_term_index_upper",
                                              "sea_state_probability"))
-    fig, ax = plt.subplots(figsize=(1.6 * tz.size + 2.5, 1.0 * hs.size + 1.8), constrained_layout=True)
+    fig, ax = _axes(ax, (1.6 * tz.size + 2.5, 1.0 * hs.size + 1.8))
     mesh = ax.pcolormesh(np.arange(tz.size + 1) - 0.5, np.arange(hs.size + 1) - 0.5, np.ma.masked_invalid(cs),
                          cmap="Reds", vmin=0.0, vmax=1.0)
     for i in range(hs.size):
@@ -82,8 +87,12 @@ def sea_states(ds):
     return fig
 
 
-def check1_cases(ds):
-    """The Mathieu chart at the case damping with every wave case at its even speeds and both headings."""
+def check1_cases(ds, ax=None):
+    """The Mathieu chart at the case damping with every wave case at its even speeds and both headings.
+
+    ``ds`` is the dataset of :func:`shiproll.sgisc.parametric_level2_check1`; ``ax`` an Axes to draw in (a new
+    figure when None). Returns the figure.
+    """
     import numpy as np
     from ..parametric import mathieu_chart
     from .parametric import mathieu_chart as draw
@@ -91,8 +100,8 @@ def check1_cases(ds):
     h = ds["modulation"].values
     top = max(0.05, 1.5 * float(np.nanmax(h))) if np.isfinite(h).any() else 0.05
     chart = mathieu_chart(np.linspace(0.25, 3.0, 111), np.linspace(0.0, top, 41), float(ds["damping_ratio"]))
-    fig = draw(chart, title="level 2 check 1: the wave cases on the Mathieu chart")
-    ax = fig.axes[0]
+    fig = draw(chart, ax=ax, title="level 2 check 1: the wave cases on the Mathieu chart")
+    ax = fig.axes[0] if ax is None else ax
     ratio = ds["frequency_ratio"].values
     hh = np.broadcast_to(h[:, None, None], ratio.shape)
     unstable = ds["stable"].values == 0
@@ -104,14 +113,16 @@ def check1_cases(ds):
     return fig
 
 
-def check2_speeds(ds):
-    """The steady roll amplitude of each wave case over speed, head and following seas, with the roll limit."""
+def check2_speeds(ds, ax=None):
+    """The steady roll amplitude of each wave case over speed, head and following seas, with the roll limit.
+
+    ``ds`` is the dataset of :func:`shiproll.sgisc.parametric_level2_check2`; ``ax`` an Axes to draw in (a new
+    figure when None). Returns the figure.
+    """
     import numpy as np
 
-    import matplotlib.pyplot as plt
-
     knot = KNOT
-    fig, ax = plt.subplots(figsize=(7.0, 4.2), constrained_layout=True)
+    fig, ax = _axes(ax, (7.0, 4.2))
     u = ds["ship_speed"].values / knot
     amp = np.degrees(ds["roll_amplitude"].values)
     for i in range(amp.shape[0]):

@@ -11,6 +11,8 @@ from ._axes import axes
 from ._axes import legend_below
 from ._axes import portrait_labels as _portrait_labels
 
+__all__ = ["phase_portrait", "time_history"]
+
 
 def _axes(ax, figsize=(7.0, 3.2)):
     return axes(ax, figsize)

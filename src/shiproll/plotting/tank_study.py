@@ -13,6 +13,8 @@ import numpy as np
 from ._axes import axes as _axes
 from ._axes import legend_below
 
+__all__ = ["band_chart", "outcome_map", "restoring_shapes"]
+
 _COLOURS = {-40: "#1f77b4", -30: "#ff7f0e", -20: "#2ca02c", -10: "#d62728"}
 
 
