@@ -95,6 +95,7 @@ def risk_polar(risk, ax=None, title=None):
                label="stable")
     fig.colorbar(mesh, ax=ax, label="growth rate per unit $\\omega_n t$ [1]", shrink=0.8)
     ax.set_ylim(0.0, max(float(kn.max()), 1e-9))
-    ax.set_xlabel("wave heading [deg], head seas at the top\nradius: ship speed [kn]", fontsize="small")
+    ax.set_xlabel("wave heading [deg], head seas at the top\nradius: ship speed [kn]; grey dots: stable",
+                  fontsize="small")
     ax.set_title(title if title is not None else "parametric roll risk")
     return fig
