@@ -11,6 +11,9 @@ import math
 import numpy as np
 
 from ._axes import axes as _axes
+from ._axes import legend_below
+
+__all__ = ["band_chart", "outcome_map", "restoring_shapes"]
 
 _COLOURS = {-40: "#1f77b4", -30: "#ff7f0e", -20: "#2ca02c", -10: "#d62728"}
 
@@ -38,7 +41,7 @@ def outcome_map(ds, axes=None, title=None, legend=True):
     axes : sequence of 3 Axes, optional
     title : str, optional
     legend : bool
-        Draw the legend in the lowest axes (False: leave it to the caller, e.g. one legend for a grid).
+        Draw the legend under the lowest axes (False: leave it to the caller, e.g. one legend for a grid).
 
     A triangle above the top axes marks the first level at which the run from rest capsizes.
 
@@ -71,15 +74,15 @@ def outcome_map(ds, axes=None, title=None, legend=True):
         axes[2].plot(x, np.degrees(np.where(cap, np.nan, row.peak_angle.values)), "-", color=colour,
                      lw=1.6 if free else 1.2, label=name)
     axes[0].set_ylim(-0.03, 1.12)
-    axes[0].set_ylabel("capsizing\ninitial conditions")
-    axes[1].set_ylabel("impacts per\nwave period")
+    axes[0].set_ylabel("fraction of initial\nconditions capsizing [1]")
+    axes[1].set_ylabel("impacts per\nwave period [1]")
     axes[2].set_ylabel("peak roll [deg]")
     axes[2].set_xlabel(f"principal moment amplitude F [{ds.level.attrs.get('units', '1/s^2')}]")
     for i, a in enumerate(axes):
         _marks(a, ds, label=(i == 2))
         a.grid(alpha=0.3)
     if legend:
-        axes[2].legend(fontsize=7, ncols=2, loc="upper left", frameon=False)
+        legend_below(axes[2], ncols=3)  # under the axes, over no curve
     if title:
         axes[0].set_title(title)
     return fig
@@ -100,21 +103,25 @@ def band_chart(rows, ax=None, title=None):
     --------
     >>> fig = band_chart(rows)   # doctest: +SKIP
     """
-    fig, ax = _axes(ax, (6.8, 0.32 * len(rows) + 1.2))
-    labels = []
+    fig, ax = _axes(ax, (6.8, 0.32 * len(rows) + 1.6))
+    labels, band_label = [], "one impact per period"
     for y, r in enumerate(rows):
         v, f = r["variant"], r["fit"]
         for law in r["laws"]:
             for e in law["edges"]:
                 ax.barh(y, e["upper"] - e["lower"], left=e["lower"], height=0.6 / len(r["laws"]) ** 0.5,
                         color="#9ecae1" if not v.hypothesis else "white", edgecolor="#3182bd",
-                        hatch="//" if v.hypothesis else None, alpha=0.8 if len(r["laws"]) > 1 else 1.0)
-        ax.errorbar(f.level, y, xerr=f.level_sd, fmt="o", color="k", ms=4, capsize=2)
+                        hatch="//" if v.hypothesis else None, alpha=0.8 if len(r["laws"]) > 1 else 1.0,
+                        label=band_label)
+                band_label = "_band"  # one legend entry for all bars
+        ax.errorbar(f.level, y, xerr=f.level_sd, fmt="o", color="k", ms=4, capsize=2,
+                    label="_level" if labels else "calibrated level, +/- one s.e.")
         labels.append(("HYPOTHESIS: " if v.hypothesis else "") + v.label)
     ax.set_yticks(range(len(rows)), labels, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("principal moment amplitude F [1/s^2]")
     ax.grid(alpha=0.3, axis="x")
+    legend_below(ax, ncols=2)
     if title:
         ax.set_title(title)
     return fig
