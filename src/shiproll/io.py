@@ -184,6 +184,27 @@ def read_record(
         raise ValueError(f"nan_policy must be one of {_NAN_POLICIES}, got {nan_policy!r}")
     header, rows = _read_lines(path, delimiter)
     units = dict(units or {})
+    columns = _requested_columns(path, header, columns, units, time)
+    lines = np.array([n for n, _ in rows])
+    t = _time_column(path, header, rows, time, units)
+    data = {var: _column(path, header, rows, col) for var, col in columns.items()}
+    t, lines, data = _missing_values(path, t, lines, data, columns, time, nan_policy)
+    t, data, step, resampled = _sampling(path, t, lines, data, resample, sampling_rtol)
+    ds = xr.Dataset(coords={"time": ("time", t, attrs("time"))})
+    for var, col in columns.items():
+        ds[var] = _variable(path, var, col, data[var], units)
+    ds.attrs.update(
+        source=str(path),
+        sampling_interval=step,
+        columns=", ".join(f"{v}={c}" for v, c in columns.items()),
+        nan_policy=nan_policy,
+        resampled=int(resampled),
+    )
+    return ds
+
+
+def _requested_columns(path: Path, header: list[str], columns, units: dict, time: str) -> dict[str, str]:
+    """The ``variable -> CSV column`` map to read, checked against the header and against ``units``."""
     if time not in header:
         raise ValueError(f"{path} has no time column {time!r} (columns: {', '.join(header)}); pass time='...'")
     if columns is None:
@@ -203,18 +224,24 @@ def read_record(
             f"{path}: units names {stray[0]!r}, which is neither a column read nor a variable (read: {time}, "
             f"{', '.join(columns.values())}); correct the name or remove it from units"
         )
-    lines = np.array([n for n, _ in rows])
     if "time" in columns:
         raise ValueError(
             f"{path}: 'time' is the dimension of the record, not a variable; name the time column with time="
         )
+    return columns
+
+
+def _time_column(path: Path, header: list[str], rows, time: str, units: dict) -> np.ndarray:
+    """The time column in s."""
     time_unit = units.get(time, units.get("time", "s"))
     tf, tunit = _unit(path, time, time_unit)
     if tunit != "s":
         raise ValueError(f"{path}: unit {time_unit!r} for the time column {time!r} is not a time; use 's' or 'ms'")
-    t = _column(path, header, rows, time) * tf
-    data = {var: _column(path, header, rows, col) for var, col in columns.items()}
+    return _column(path, header, rows, time) * tf
 
+
+def _missing_values(path: Path, t, lines, data: dict, columns: dict, time: str, nan_policy: str):
+    """Apply ``nan_policy`` and check that time increases; return ``(t, lines, data)``."""
     bad_t = np.isnan(t)
     if bad_t.any() and nan_policy != "drop":
         raise ValueError(
@@ -250,10 +277,15 @@ def read_record(
             nan = np.isnan(v)
             if nan.any():
                 data[var] = np.where(nan, np.interp(t, t[~nan], v[~nan]), v)
+    return t, lines, data
 
+
+def _sampling(path: Path, t, lines, data: dict, resample, sampling_rtol):
+    """Check the sampling or resample (see :func:`read_record`); return ``(t, data, step, resampled)``."""
     if not (isinstance(sampling_rtol, (int, float)) and math.isfinite(sampling_rtol) and sampling_rtol > 0):
         raise ValueError(f"sampling_rtol must be a positive fraction of the median interval, got {sampling_rtol!r}; "
                          "pass e.g. sampling_rtol=0.01")
+    dt = np.diff(t)
     step = float(np.median(dt))
     resampled = resample is not None and resample is not False
     if resample is None:
@@ -277,33 +309,27 @@ def read_record(
         grid = t[0] + step * np.arange(n)
         data = {var: np.interp(grid, t, v) for var, v in data.items()}
         t = grid
+    return t, data, step, resampled
 
-    ds = xr.Dataset(coords={"time": ("time", t, attrs("time"))})
-    for var, col in columns.items():
-        given = units.get(var, units.get(col))
-        factor, si = _unit(path, col, given) if given is not None else (1.0, None)
-        if var in VARIABLES:
-            meta = attrs(var)
-            if si is not None and si != meta["units"]:
-                raise ValueError(
-                    f"{path}: unit {given!r} given for column {col!r} converts to {si!r}, but {var} is in "
-                    f"{meta['units']!r}; give a unit of that kind"
-                )
-            if given is None and meta["units"] == "rad" and np.nanmax(np.abs(data[var])) > 2 * math.pi:
-                warnings.warn(
-                    f"{path}: column {col!r} read as {var} reaches {np.nanmax(np.abs(data[var])):.3g} rad, which "
-                    f"looks like degrees; pass units={{{col!r}: 'deg'}} if it is in degrees",
-                    ShiprollWarning,
-                    stacklevel=2,
-                )
-        else:
-            meta = {"long_name": f"column {col!r} of {path.name}", "units": si or "unknown"}
-        ds[var] = ("time", data[var] * factor, {**meta, "column": col})
-    ds.attrs.update(
-        source=str(path),
-        sampling_interval=step,
-        columns=", ".join(f"{v}={c}" for v, c in columns.items()),
-        nan_policy=nan_policy,
-        resampled=int(resampled),
-    )
-    return ds
+
+def _variable(path: Path, var: str, col: str, values: np.ndarray, units: dict):
+    """``(dims, SI values, attrs)`` of one variable read from column ``col``; warns when rad looks like deg."""
+    given = units.get(var, units.get(col))
+    factor, si = _unit(path, col, given) if given is not None else (1.0, None)
+    if var in VARIABLES:
+        meta = attrs(var)
+        if si is not None and si != meta["units"]:
+            raise ValueError(
+                f"{path}: unit {given!r} given for column {col!r} converts to {si!r}, but {var} is in "
+                f"{meta['units']!r}; give a unit of that kind"
+            )
+        if given is None and meta["units"] == "rad" and np.nanmax(np.abs(values)) > 2 * math.pi:
+            warnings.warn(
+                f"{path}: column {col!r} read as {var} reaches {np.nanmax(np.abs(values)):.3g} rad, which "
+                f"looks like degrees; pass units={{{col!r}: 'deg'}} if it is in degrees",
+                ShiprollWarning,
+                stacklevel=3,  # the caller of read_record
+            )
+    else:
+        meta = {"long_name": f"column {col!r} of {path.name}", "units": si or "unknown"}
+    return ("time", values * factor, {**meta, "column": col})
