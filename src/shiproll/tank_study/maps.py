@@ -23,6 +23,7 @@ periods, 0 when it does not within eight), and the fraction of the initial condi
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -165,44 +166,88 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
         for F in levels:
             items.append((model, family_excitation(family, motor_speed, F, constant_ratio * F), paper.barrier(b, restitution)))
             grid.append((b, F))
-    n_sys = len(items)
-    shape = (len(rows), len(levels))
+    plan = _MapRuns(items, grid, family, motor_speed, constant_ratio, unit)
+    built = _from_rest(plan)
+    measured = _settle_and_measure(plan, built, q_common)
+    out = _map_dataset(plan, rows, levels, built, measured)
+    out.attrs["excitation_period"] = T_common if periodic else T1
+    out.attrs["measured_periods"] = measured["n_meas"] / SAMPLES_PER_PERIOD
+    out.attrs["method"] = "sr.ensemble.run_systems, lockstep RK4 at 128 steps per principal period"
+    if initial:
+        frac, n_ic = _initial_fraction(plan, rows, n_angles, n_velocities)
+        out["capsize_fraction"] = (("barrier_angle", "level"), frac.reshape(out.capsized.shape),
+                                   {"long_name": f"fraction of {n_ic} initial conditions that capsize", "units": "1"})
+    return out
 
-    # ---- from rest, the waves built up in stages
-    alive = np.arange(n_sys)
-    y = np.zeros((n_sys, 2))
-    cap_time = np.full(n_sys, np.nan)
-    failed = np.zeros(n_sys, np.int64)   # the status of a run that neither finished nor capsized
-    t = 0.0
-    steps_unit = int(round(unit / T1)) * SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE
-    for s in RAMP:
-        stage = [(m, family_excitation(family, motor_speed, s * F, s * constant_ratio * F), bar)
-                 for (m, _, bar), (_, F) in zip(items, grid)]
-        ds = run_systems(stage, y0=y[alive], system=alive, periods=1, period=unit, steps_per_period=steps_unit,
-                         phase=w1 * t)
-        st = ds.status.values
-        cap = st == CAPSIZED
-        cap_time[alive[cap]] = t + ds.stop_time.values[cap]
-        bad = (st != DONE) & ~cap
-        failed[alive[bad]] = st[bad]
-        keep = ~cap & ~bad
-        y[alive[keep]] = np.column_stack([ds.roll_angle.values[keep, -1], ds.roll_velocity.values[keep, -1]])
-        alive = alive[keep]
-        t += unit
-    full_units = SETTLE_UNITS + MEASURE_UNITS
-    n_samples = int(round(full_units * unit / T1)) * SAMPLES_PER_PERIOD
-    ds = run_systems(items, y0=y[alive], system=alive, periods=n_samples, period=T1 / SAMPLES_PER_PERIOD,
-                     steps_per_period=STEPS_PER_SAMPLE, phase=w1 * t)
+
+@dataclass(frozen=True)
+class _MapRuns:
+    """The systems of one map (``items`` for :func:`run_systems`, ``grid`` their ``(barrier, level)``) and the
+    excitation they share."""
+
+    items: list
+    grid: list
+    family: str
+    motor_speed: float
+    constant_ratio: float
+    unit: float  #: build-up unit [s]
+
+    @property
+    def w1(self) -> float:
+        """Principal wave frequency [rad/s]."""
+        return 2.0 * self.motor_speed
+
+    @property
+    def T1(self) -> float:
+        """Principal wave period [s]."""
+        return 2.0 * math.pi / self.w1
+
+
+def _stopped(ds, alive, t, cap_time, failed):
+    """Record the capsizes (their times) and the failed runs of one ensemble run; return the two masks."""
     st = ds.status.values
     cap = st == CAPSIZED
     cap_time[alive[cap]] = t + ds.stop_time.values[cap]
     bad = (st != DONE) & ~cap
     failed[alive[bad]] = st[bad]
+    return cap, bad
+
+
+def _from_rest(plan: _MapRuns) -> dict:
+    """Run every system from rest through the build-up stages of :data:`RAMP`."""
+    n_sys = len(plan.items)
+    alive = np.arange(n_sys)
+    y = np.zeros((n_sys, 2))
+    cap_time = np.full(n_sys, np.nan)
+    failed = np.zeros(n_sys, np.int64)   # the status of a run that neither finished nor capsized
+    t = 0.0
+    steps_unit = int(round(plan.unit / plan.T1)) * SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE
+    for s in RAMP:
+        stage = [(m, family_excitation(plan.family, plan.motor_speed, s * F, s * plan.constant_ratio * F), bar)
+                 for (m, _, bar), (_, F) in zip(plan.items, plan.grid)]
+        ds = run_systems(stage, y0=y[alive], system=alive, periods=1, period=plan.unit, steps_per_period=steps_unit,
+                         phase=plan.w1 * t)
+        cap, bad = _stopped(ds, alive, t, cap_time, failed)
+        keep = ~cap & ~bad
+        y[alive[keep]] = np.column_stack([ds.roll_angle.values[keep, -1], ds.roll_velocity.values[keep, -1]])
+        alive = alive[keep]
+        t += plan.unit
+    return {"alive": alive, "y": y, "cap_time": cap_time, "failed": failed, "t": t}
+
+
+def _settle_and_measure(plan: _MapRuns, built: dict, q_common: int) -> dict:
+    """Run the survivors of the build-up under the full moment; the measures of the measuring window."""
+    T1, alive, t = plan.T1, built["alive"], built["t"]
+    n_sys = len(plan.items)
+    n_samples = int(round((SETTLE_UNITS + MEASURE_UNITS) * plan.unit / T1)) * SAMPLES_PER_PERIOD
+    ds = run_systems(plan.items, y0=built["y"][alive], system=alive, periods=n_samples,
+                     period=T1 / SAMPLES_PER_PERIOD, steps_per_period=STEPS_PER_SAMPLE, phase=plan.w1 * t)
+    cap, bad = _stopped(ds, alive, t, built["cap_time"], built["failed"])
     ipp = np.full(n_sys, np.nan)
     peak = np.full(n_sys, np.nan)
     low = np.full(n_sys, np.nan)
     rper = np.full(n_sys, -1, np.int64)
-    start = int(round(SETTLE_UNITS * unit / T1)) * SAMPLES_PER_PERIOD
+    start = int(round(SETTLE_UNITS * plan.unit / T1)) * SAMPLES_PER_PERIOD
     n_meas = n_samples - start
     tt = T1 / SAMPLES_PER_PERIOD * np.arange(n_samples + 1)
     phi_all, v_all, imp_all = ds.roll_angle.values, ds.roll_velocity.values, ds.impact_count.values
@@ -213,30 +258,37 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
         ipp[i] = imp[1:].sum() / (n_meas / SAMPLES_PER_PERIOD)
         peak[i], low[i] = _extremes(tt[start:], ph, v, imp)
         if imp[1:].any():   # an impact is the ship at the barrier: that is the smallest angle
-            low[i] = min(low[i], grid[i][0])
+            low[i] = min(low[i], plan.grid[i][0])
         sec = np.column_stack([ph[::SAMPLES_PER_PERIOD * q_common], v[::SAMPLES_PER_PERIOD * q_common]])
-        rper[i] = _period_of(sec, w1)
+        rper[i] = _period_of(sec, plan.w1)
+    return {"ipp": ipp, "peak": peak, "low": low, "rper": rper, "n_meas": n_meas}
+
+
+def _map_dataset(plan: _MapRuns, rows, levels, built: dict, measured: dict) -> xr.Dataset:
+    """The maps of the runs from rest over ``barrier_angle`` and ``level``."""
+    shape = (len(rows), len(levels))
 
     def grid_of(x):
         return x.reshape(shape)
 
+    dims = ("barrier_angle", "level")
     angle = np.array([np.nan if b is None else b for b in rows])
-    out = xr.Dataset(
+    return xr.Dataset(
         {
-            "capsized": (("barrier_angle", "level"), grid_of(np.isfinite(cap_time)),
+            "capsized": (dims, grid_of(np.isfinite(built["cap_time"])),
                          {"long_name": "capsized from rest with the waves built up", "units": "1"}),
-            "capsize_time": (("barrier_angle", "level"), grid_of(cap_time), attrs("capsize_time")),
-            "impacts_per_period": (("barrier_angle", "level"), grid_of(ipp),
+            "capsize_time": (dims, grid_of(built["cap_time"]), attrs("capsize_time")),
+            "impacts_per_period": (dims, grid_of(measured["ipp"]),
                                    {"long_name": "impacts per principal wave period over the measuring window",
                                     "units": "1"}),
-            "peak_angle": (("barrier_angle", "level"), grid_of(peak),
+            "peak_angle": (dims, grid_of(measured["peak"]),
                            {"long_name": "largest roll angle over the measuring window", "units": "rad"}),
-            "lowest_angle": (("barrier_angle", "level"), grid_of(low),
+            "lowest_angle": (dims, grid_of(measured["low"]),
                              {"long_name": "smallest roll angle over the measuring window", "units": "rad"}),
-            "failed": (("barrier_angle", "level"), grid_of(failed),
+            "failed": (dims, grid_of(built["failed"]),
                        {"long_name": "status of a run from rest that neither finished nor capsized (0: none)",
                         "units": "1", "flag_meanings": "see shiproll.ensemble.STATUS_MEANINGS"}),
-            "response_period": (("barrier_angle", "level"), grid_of(rper),
+            "response_period": (dims, grid_of(measured["rper"]),
                                 {"long_name": "period of the settled motion in periods of the excitation "
                                               "(0: not periodic within 8; -1: capsized)", "units": "1"}),
         },
@@ -244,23 +296,24 @@ def outcome_maps(model, family, motor_speed, levels, *, barriers=(None, *paper.B
                                                            "units": "rad"}),
                 "level": ("level", levels, {"long_name": "principal moment amplitude per unit inertia",
                                             "units": "1/s^2"})},
-        attrs={"family": family, "motor_speed": motor_speed, "constant_ratio": constant_ratio,
-               "build_up_unit": unit, "excitation_period": T_common if periodic else T1,
-               "measured_periods": n_meas / SAMPLES_PER_PERIOD,
-               "method": "sr.ensemble.run_systems, lockstep RK4 at 128 steps per principal period"},
+        attrs={"family": plan.family, "motor_speed": plan.motor_speed, "constant_ratio": plan.constant_ratio,
+               "build_up_unit": plan.unit},
     )
-    if initial:
-        ics = [initial_conditions(b, n_angles, n_velocities) for b in rows]
-        n_ic = len(ics[0])
-        y0 = np.concatenate([np.tile(ics[r], (len(levels), 1)) for r in range(len(rows))])
-        system = np.repeat(np.arange(n_sys), n_ic)
-        total = int(round((len(RAMP) + full_units) * unit / T1))
-        di = run_systems(items, y0=y0, system=system, periods=total, period=T1,
-                         steps_per_period=SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE)
-        frac = (di.status.values == CAPSIZED).reshape(n_sys, n_ic).mean(axis=1)
-        out["capsize_fraction"] = (("barrier_angle", "level"), grid_of(frac),
-                                   {"long_name": f"fraction of {n_ic} initial conditions that capsize", "units": "1"})
-    return out
+
+
+def _initial_fraction(plan: _MapRuns, rows, n_angles: int, n_velocities: int):
+    """Fraction of the grid of initial conditions that capsizes under the full moment, per system; and the
+    number of initial conditions."""
+    n_sys = len(plan.items)
+    n_levels = n_sys // len(rows)
+    ics = [initial_conditions(b, n_angles, n_velocities) for b in rows]
+    n_ic = len(ics[0])
+    y0 = np.concatenate([np.tile(ics[r], (n_levels, 1)) for r in range(len(rows))])
+    system = np.repeat(np.arange(n_sys), n_ic)
+    total = int(round((len(RAMP) + SETTLE_UNITS + MEASURE_UNITS) * plan.unit / plan.T1))
+    di = run_systems(plan.items, y0=y0, system=system, periods=total, period=plan.T1,
+                     steps_per_period=SAMPLES_PER_PERIOD * STEPS_PER_SAMPLE)
+    return (di.status.values == CAPSIZED).reshape(n_sys, n_ic).mean(axis=1), n_ic
 
 
 def simulated_point(model, family, motor_speed, level, barrier_angle=None, *, restitution=paper.RESTITUTION,

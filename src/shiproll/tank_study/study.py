@@ -194,7 +194,19 @@ class StudyResult:
         """The study as a Markdown document."""
         L = ["# The reference tank experiments: a consistency study", ""]
         L += ["## Verdict", ""] + [f"- {s}" for s in self.verdict()] + [""]
-        L += ["## Calibration of the excitation to the free envelopes", "",
+        L += self._calibration_lines()
+        L += self._check_lines()
+        L += self._reading_lines()
+        L += self._edge_lines()
+        L += self._envelope_lines()
+        L += self._comparison_lines()
+        L += self._band_lines()
+        L += self._method_lines()
+        return "\n".join(L) + "\n"
+
+    def _calibration_lines(self) -> list[str]:
+        """The fitted levels and constant moments."""
+        L = ["## Calibration of the excitation to the free envelopes", "",
               "Level F (principal moment amplitude) and constant moment c fitted so that the settled free roll spans "
               f"the reported range; standard errors with each angle read to {_deg(paper.READING_SD):g} deg.", "",
               "| family | motor speed [rad/s] | reported [deg] | F [1/s^2] | c [1/s^2] | simulated [deg] |",
@@ -203,6 +215,11 @@ class StudyResult:
             L.append(f"| {FAMILIES[fam]} | {speed:g} | {_deg(f.target[0]):g} .. {_deg(f.target[1]):g} | "
                      f"{f.level:.3f} +/- {f.level_sd:.3f} | {f.constant:+.3f} +/- {f.constant_sd:.3f} | "
                      f"{_deg(f.fitted[0]):.2f} .. {_deg(f.fitted[1]):.2f} |")
+        return L
+
+    def _check_lines(self) -> list[str]:
+        """The single-frequency moment against the harmonic balance."""
+        L = []
         c = self.check
         L += ["", "## The single-frequency moment for a 56 deg steady roll", "",
               "| method | moment [1/s^2] |", "| --- | --- |",
@@ -213,7 +230,11 @@ class StudyResult:
               f"Simulated against the harmonic balance: {100 * c['difference']:+.3f} %. The balanced motion "
               f"{'sticks' if c['balance_sticks'] else 'never sticks'} at its turning points. Free undamped roll "
               f"frequency at {_deg(c['half_range']):.0f} deg (backbone): {c['backbone']:.3f} rad/s.", ""]
-        L += ["## The calibrated moment as a tank wave: the two readings of h", "",
+        return L
+
+    def _reading_lines(self) -> list[str]:
+        """The calibrated moment as a tank wave under both readings of ``h``."""
+        L = ["## The calibrated moment as a tank wave: the two readings of h", "",
               "The slope formula gives F = alpha0 omega_n^2 pi h / lambda. Read with h the wave amplitude (as the "
               "paper says), the wave slope is k a = 2 pi h / lambda and the steepness H / lambda = 2 h / lambda; read "
               "with pi h / lambda as the slope (h then the wave height), k a = pi h / lambda and H / lambda = "
@@ -229,7 +250,11 @@ class StudyResult:
                      f"{w['breaking_steepness']:.3f} | {r['ceiling']['amplitude']:.2f} / {r['ceiling']['slope']:.2f} | "
                      f"{r['ceiling_deep']['amplitude']:.2f} / {r['ceiling_deep']['slope']:.2f} | "
                      f"+/-{_deg(r['ceiling_roll']['amplitude']):.1f} / +/-{_deg(r['ceiling_roll']['slope']):.1f} |")
-        L += ["", "## Band edges at -10 deg", "",
+        return L
+
+    def _edge_lines(self) -> list[str]:
+        """The band edges at -10 deg."""
+        L = ["", "## Band edges at -10 deg", "",
               "Levels with one impact per period, no capsize and a peak below the free roll (waves built up from "
               "rest); each edge refined by the ensemble on a finer grid between the coarse levels.", "",
               "| family | motor speed [rad/s] | band [1/s^2] | resolution [1/s^2] | ended by | free roll at the upper "
@@ -245,7 +270,11 @@ class StudyResult:
                 L.append(f"| {FAMILIES[fam]} | {speed:g} | {e['lower']:.3f} .. {e['upper']:.3f} | "
                          f"{e['lower_resolution']:.3f} / {e['upper_resolution']:.3f} | {e['ended_by']} | {fr} | "
                          f"{f.level:.2f} |")
-        L += ["", "## At the level of the free envelope", "",
+        return L
+
+    def _envelope_lines(self) -> list[str]:
+        """The outcome at the level of the free envelope."""
+        L = ["", "## At the level of the free envelope", "",
               "| family | motor speed [rad/s] | barrier [deg] | outcome | impacts per period | peak [deg] | "
               "capsizing initial conditions |", "| --- | --- | --- | --- | --- | --- | --- |"]
         for (fam, speed, deg), v in self.at_envelope.items():
@@ -254,12 +283,21 @@ class StudyResult:
             pk = "-" if v["capsized"] else f"{_deg(v['peak']):.1f}"
             frac = "-" if math.isnan(v["capsize_fraction"]) else f"{v['capsize_fraction']:.0%}"
             L.append(f"| {FAMILIES[fam]} | {speed:g} | {deg} | {outcome} | {ipp} | {pk} | {frac} |")
-        L += ["", "## Against what the paper reports (qualitative)", "",
+        return L
+
+    def _comparison_lines(self) -> list[str]:
+        """The qualitative comparison with what the paper reports."""
+        L = ["", "## Against what the paper reports (qualitative)", "",
               "| motor speed [rad/s] | barrier [deg] | the paper reports | the model at the envelope level | "
               "levels where the model shows the reported picture (single frequency) | free roll there [deg] |",
               "| --- | --- | --- | --- | --- | --- |"]
         for row in self.comparison_rows():
             L.append("| " + " | ".join(row) + " |")
+        return L
+
+    def _band_lines(self) -> list[str]:
+        """The uncertainty bands and the restoring-shape hypothesis (none without bands)."""
+        L = []
         if self.bands:
             for hyp in (False, True):
                 rows = [b for b in self.bands if b["variant"].hypothesis == hyp or b["variant"].group == "reference"]
@@ -274,7 +312,11 @@ class StudyResult:
                       "-10 deg |", "| --- | --- | --- | --- | --- | --- | --- |"]
                 for b in rows:
                     L.append(_band_row(b))
-        L += ["", "## Method", "",
+        return L
+
+    def _method_lines(self) -> list[str]:
+        """How the study was computed, and its notes."""
+        L = ["", "## Method", "",
               f"Outcome maps: sr.ensemble.run_systems (lockstep RK4, 128 steps per principal period), every barrier "
               f"angle and level one system; waves built up over {len(self.options.get('ramp', (0.5, 0.75, 0.9)))} "
               f"stages from rest, then {SETTLE_UNITS} build-up units of settling and {MEASURE_UNITS} of measuring. "
@@ -282,7 +324,7 @@ class StudyResult:
               f"capsizes is the uncertainty of a finite record. Level step {self.options['step']:g} 1/s^2. "
               f"Computed in {self.elapsed:.0f} s."]
         L += [f"- {n}" for n in self.notes]
-        return "\n".join(L) + "\n"
+        return L
 
     def comparison_rows(self) -> list[list[str]]:
         """Rows of the qualitative comparison table (strings)."""
