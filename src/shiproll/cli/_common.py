@@ -165,3 +165,36 @@ def parse_range(option: str, text: str, *, bounds_only: bool = False) -> np.ndar
     if count == 1:
         return np.array([start])
     return np.linspace(start, stop, count)
+
+
+def options_command(options_type):
+    """Make ``body(options)`` a command whose parameters are the fields of the frozen dataclass ``options_type``.
+
+    Each field is annotated ``Annotated[type, typer.Option(...)]`` (or ``typer.Argument``) with its default
+    after ``=``, or has a ``typer.Option(...)`` object as its default; typer reads them, in field order, as it
+    reads a function's parameters, and the command hands ``body`` one ``options_type`` holding the values
+    given. The command's help is ``body``'s docstring. A group of options that travels together so stays one
+    object from the command line to the functions that use it.
+    """
+    import dataclasses
+    import functools
+    import inspect
+    import typing
+
+    hints = typing.get_type_hints(options_type, include_extras=True)
+    signature = inspect.Signature([
+        inspect.Parameter(f.name, inspect.Parameter.POSITIONAL_OR_KEYWORD, default=f.default,
+                          annotation=hints[f.name])
+        for f in dataclasses.fields(options_type)
+    ])
+
+    def decorate(body):
+        def command(**values):
+            return body(options_type(**values))
+
+        functools.update_wrapper(command, body, assigned=("__module__", "__name__", "__qualname__", "__doc__"),
+                                 updated=())
+        command.__signature__ = signature
+        return command
+
+    return decorate

@@ -17,13 +17,16 @@ the report says so. Registered on the main app by :func:`register`; self-contain
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Annotated
 
 import typer
 
 from .._progress import status
 from ._common import console
 from ._common import fail as _fail
+from ._common import options_command
 from .hull import DEPTH, LPP, RHO, UNITS, load_hull
 
 FILES = {"parametric roll, level 1": "parametric_level1.nc",
@@ -57,175 +60,254 @@ def _words(message: str) -> str:
     return message
 
 
-def sgisc(
-    source: Path = typer.Argument(None, help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations"),
-    kg: float = typer.Option(None, "--kg", help="height of G above the keel [m]"),
-    standard: Path = typer.Option(None, "--standard", help="TOML file of the criteria's constants and tables, each "
-                                  "with its source (copy the template of --standard-template and fill it)"),
-    standard_template: bool = typer.Option(False, "--standard-template", help="print the empty standard file (every "
-                                           "field, every field empty) and stop: shiproll sgisc --standard-template "
-                                           "> standard.toml"),
-    speed: float = typer.Option(None, "--speed", help="service speed [m/s] (parametric roll)"),
-    wave_height: float = typer.Option(None, "--wave-height", help="wave height of parametric-roll level 1 [m] (the "
-                                      "guideline's was not found: give it)"),
-    wave_length: float = typer.Option(None, "--wave-length", help="wave length of level 1 [m] (default: the ship length)"),
-    r_pr: float = typer.Option(None, "--r-pr", help="standard R_PR of level 1 (not found in the sources: give it)"),
-    cases: Path = typer.Option(None, "--cases", help="CSV of level 2 wave cases: wave_length,wave_height,weight"),
-    r_pr0: float = typer.Option(None, "--r-pr0", help="standard R_PR0 of level 2 check 1"),
-    r_pr1: float = typer.Option(None, "--r-pr1", help="standard R_PR1 of level 2 check 2"),
-    zeta: float = typer.Option(None, "--zeta", help="linear roll damping ratio (level 2)"),
-    kxx: float = typer.Option(None, "--kxx", help="roll radius of gyration [m] for omega_n = sqrt(g GM) / kxx"),
-    omega_n: float = typer.Option(None, "--omega-n", help="natural roll frequency [rad/s] (instead of --kxx)"),
-    roll_limit_deg: float = typer.Option(None, "--roll-limit-deg", help="roll amplitude limit of level 2 check 2 "
-                                         "[deg] (not found in the sources: give it; without it check 2 is left out)"),
-    quadratic_damping: float = typer.Option(0.0, "--quadratic-damping", help="quadratic roll damping a [1/rad] of "
-                                            "level 2 check 2 (beside --zeta)"),
-    periods: int = typer.Option(1000, "--periods", help="encounter periods of each run of level 2 check 2"),
-    always_level2: bool = typer.Option(False, "--always-level2", help="run level 2 even where level 1 clears the ship"),
-    draught: float = typer.Option(None, "--draught", help="draught [m] (default: the table's)"),
-    depth: float = DEPTH,
-    units: str = UNITS,
-    lpp: float = LPP,
-    n_crests: int = typer.Option(16, "--n-crests", help="crest positions over the wave length of level 1"),
-    wind_area: float = typer.Option(None, "--wind-area", help="dead ship: projected lateral (windage) area above "
-                                    "the waterline [m^2] (runs the dead-ship condition)"),
-    wind_lever: float = typer.Option(None, "--wind-lever", help="dead ship: Z [m], the centre of the lateral area "
-                                     "to the centre of the underwater lateral area (about half the draught)"),
-    wind_pressure: float = typer.Option(504.0, "--wind-pressure", help="dead ship: wind pressure P of lw1 [Pa]"),
-    theta1_deg: float = typer.Option(None, "--theta1-deg", help="dead ship: roll-back angle theta1 [deg] (or --x1 "
-                                     "--x2 --k --s)"),
-    x1: float = typer.Option(None, "--x1", help="dead ship: factor X1 (B/d) of theta1, from the code's table"),
-    x2: float = typer.Option(None, "--x2", help="dead ship: factor X2 (C_B) of theta1, from the code's table"),
-    k: float = typer.Option(None, "--k", help="dead ship: factor k (bilge and bar keels) of theta1"),
-    s: float = typer.Option(None, "--s", help="dead ship: factor s (roll period T) of theta1, from the code's table"),
-    downflooding_deg: float = typer.Option(None, "--downflooding-deg", help="dead ship: downflooding angle "
-                                           "theta_f [deg]"),
-    scatter: Path = typer.Option(None, "--scatter", help="dead ship level 2: scatter diagram CSV, header "
-                                 "'hs,TZ1,TZ2,...' then rows 'HS,P1,P2,...' (probabilities summing to 1)"),
-    hours: float = typer.Option(None, "--hours", help="dead ship level 2: exposure in each sea state [h]"),
-    realisations: int = typer.Option(100, "--realisations", help="dead ship level 2: realisations per sea state"),
-    seed: int = typer.Option(0, "--seed", help="dead ship level 2: seed of all realisations"),
-    wind_speed: float = typer.Option(None, "--wind-speed", help="dead ship level 2: mean beam wind speed [m/s] in "
-                                     "every sea state (the guideline's was not found)"),
-    wind_coefficient: float = typer.Option(1.0, "--wind-coefficient", help="dead ship level 2: heeling-moment "
-                                           "coefficient C_m of the wind"),
-    gusts: bool = typer.Option(True, "--gusts/--no-gusts", help="dead ship level 2: Davenport gusts on the wind"),
-    failure_deg: float = typer.Option(None, "--failure-deg", help="dead ship level 2: failure angle [deg] "
-                                      "(default: capsize at the angle of vanishing stability)"),
-    r_ds0: float = typer.Option(None, "--r-ds0", help="dead ship level 2: standard R_DS0 (not found: give it)"),
-    components: int = typer.Option(None, "--components", help="dead ship level 2: wave components per realisation "
-                                   "(default: as many as make the roll statistics converge)"),
-    gust_components: int = typer.Option(None, "--gust-components", help="dead ship level 2: gust components per "
-                                        "realisation (default: chosen for the roll)"),
-    roll_model: Path = typer.Option(None, "--roll-model", help="dead ship level 2: the roll-model scenario written "
-                                    "by shiproll hull (roll_model.toml): its damping and the hull's wave moment F4 "
-                                    "are simulated, instead of --zeta and the effective wave slope"),
-    rho: float = RHO,
-    output: Path = typer.Option(Path("shiproll-sgisc"), "-o", "--output", help="output folder"),
-):
+@dataclass(frozen=True)
+class SgiscOptions:
+    """The options of ``shiproll sgisc``, as given (angles in degrees where the name says ``_deg``)."""
+
+    source: Annotated[Path, typer.Argument(
+        help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations")] = None
+    kg: Annotated[float, typer.Option("--kg", help="height of G above the keel [m]")] = None
+    standard: Annotated[Path, typer.Option(
+        "--standard", help="TOML file of the criteria's constants and tables, each with its source (copy the "
+                           "template of --standard-template and fill it)")] = None
+    standard_template: Annotated[bool, typer.Option(
+        "--standard-template", help="print the empty standard file (every field, every field empty) and stop: "
+                                    "shiproll sgisc --standard-template > standard.toml")] = False
+    # parametric roll
+    speed: Annotated[float, typer.Option("--speed", help="service speed [m/s] (parametric roll)")] = None
+    wave_height: Annotated[float, typer.Option(
+        "--wave-height", help="wave height of parametric-roll level 1 [m] (the guideline's was not found: give "
+                              "it)")] = None
+    wave_length: Annotated[float, typer.Option(
+        "--wave-length", help="wave length of level 1 [m] (default: the ship length)")] = None
+    r_pr: Annotated[float, typer.Option(
+        "--r-pr", help="standard R_PR of level 1 (not found in the sources: give it)")] = None
+    cases: Annotated[Path, typer.Option(
+        "--cases", help="CSV of level 2 wave cases: wave_length,wave_height,weight")] = None
+    r_pr0: Annotated[float, typer.Option("--r-pr0", help="standard R_PR0 of level 2 check 1")] = None
+    r_pr1: Annotated[float, typer.Option("--r-pr1", help="standard R_PR1 of level 2 check 2")] = None
+    zeta: Annotated[float, typer.Option("--zeta", help="linear roll damping ratio (level 2)")] = None
+    kxx: Annotated[float, typer.Option(
+        "--kxx", help="roll radius of gyration [m] for omega_n = sqrt(g GM) / kxx")] = None
+    omega_n: Annotated[float, typer.Option(
+        "--omega-n", help="natural roll frequency [rad/s] (instead of --kxx)")] = None
+    roll_limit_deg: Annotated[float, typer.Option(
+        "--roll-limit-deg", help="roll amplitude limit of level 2 check 2 [deg] (not found in the sources: give it; "
+                                 "without it check 2 is left out)")] = None
+    quadratic_damping: Annotated[float, typer.Option(
+        "--quadratic-damping", help="quadratic roll damping a [1/rad] of level 2 check 2 (beside --zeta)")] = 0.0
+    periods: Annotated[int, typer.Option("--periods", help="encounter periods of each run of level 2 check 2")] = 1000
+    always_level2: Annotated[bool, typer.Option(
+        "--always-level2", help="run level 2 even where level 1 clears the ship")] = False
+    # the hull
+    draught: Annotated[float, typer.Option("--draught", help="draught [m] (default: the table's)")] = None
+    depth: float = DEPTH
+    units: str = UNITS
+    lpp: float = LPP
+    n_crests: Annotated[int, typer.Option("--n-crests", help="crest positions over the wave length of level 1")] = 16
+    # dead ship, level 1
+    wind_area: Annotated[float, typer.Option(
+        "--wind-area", help="dead ship: projected lateral (windage) area above the waterline [m^2] (runs the "
+                            "dead-ship condition)")] = None
+    wind_lever: Annotated[float, typer.Option(
+        "--wind-lever", help="dead ship: Z [m], the centre of the lateral area to the centre of the underwater "
+                             "lateral area (about half the draught)")] = None
+    wind_pressure: Annotated[float, typer.Option(
+        "--wind-pressure", help="dead ship: wind pressure P of lw1 [Pa]")] = 504.0
+    theta1_deg: Annotated[float, typer.Option(
+        "--theta1-deg", help="dead ship: roll-back angle theta1 [deg] (or --x1 --x2 --k --s)")] = None
+    x1: Annotated[float, typer.Option(
+        "--x1", help="dead ship: factor X1 (B/d) of theta1, from the code's table")] = None
+    x2: Annotated[float, typer.Option(
+        "--x2", help="dead ship: factor X2 (C_B) of theta1, from the code's table")] = None
+    k: Annotated[float, typer.Option("--k", help="dead ship: factor k (bilge and bar keels) of theta1")] = None
+    s: Annotated[float, typer.Option(
+        "--s", help="dead ship: factor s (roll period T) of theta1, from the code's table")] = None
+    downflooding_deg: Annotated[float, typer.Option(
+        "--downflooding-deg", help="dead ship: downflooding angle theta_f [deg]")] = None
+    # dead ship, level 2
+    scatter: Annotated[Path, typer.Option(
+        "--scatter", help="dead ship level 2: scatter diagram CSV, header 'hs,TZ1,TZ2,...' then rows 'HS,P1,P2,...' "
+                          "(probabilities summing to 1)")] = None
+    hours: Annotated[float, typer.Option("--hours", help="dead ship level 2: exposure in each sea state [h]")] = None
+    realisations: Annotated[int, typer.Option(
+        "--realisations", help="dead ship level 2: realisations per sea state")] = 100
+    seed: Annotated[int, typer.Option("--seed", help="dead ship level 2: seed of all realisations")] = 0
+    wind_speed: Annotated[float, typer.Option(
+        "--wind-speed", help="dead ship level 2: mean beam wind speed [m/s] in every sea state (the guideline's was "
+                             "not found)")] = None
+    wind_coefficient: Annotated[float, typer.Option(
+        "--wind-coefficient", help="dead ship level 2: heeling-moment coefficient C_m of the wind")] = 1.0
+    gusts: Annotated[bool, typer.Option(
+        "--gusts/--no-gusts", help="dead ship level 2: Davenport gusts on the wind")] = True
+    failure_deg: Annotated[float, typer.Option(
+        "--failure-deg", help="dead ship level 2: failure angle [deg] (default: capsize at the angle of vanishing "
+                              "stability)")] = None
+    r_ds0: Annotated[float, typer.Option(
+        "--r-ds0", help="dead ship level 2: standard R_DS0 (not found: give it)")] = None
+    components: Annotated[int, typer.Option(
+        "--components", help="dead ship level 2: wave components per realisation (default: as many as make the roll "
+                             "statistics converge)")] = None
+    gust_components: Annotated[int, typer.Option(
+        "--gust-components", help="dead ship level 2: gust components per realisation (default: chosen for the "
+                                  "roll)")] = None
+    roll_model: Annotated[Path, typer.Option(
+        "--roll-model", help="dead ship level 2: the roll-model scenario written by shiproll hull (roll_model.toml): "
+                             "its damping and the hull's wave moment F4 are simulated, instead of --zeta and the "
+                             "effective wave slope")] = None
+    rho: float = RHO
+    output: Annotated[Path, typer.Option("-o", "--output", help="output folder")] = Path("shiproll-sgisc")
+
+    @property
+    def parametric(self) -> bool:
+        """Whether parametric roll is asked for."""
+        return self.speed is not None or self.wave_height is not None
+
+    @property
+    def dead_ship(self) -> bool:
+        """Whether the dead-ship condition is asked for."""
+        return self.wind_area is not None or any(v is not None for v in (
+            self.wind_lever, self.theta1_deg, self.x1, self.x2, self.k, self.s, self.downflooding_deg, self.scatter))
+
+
+def _radians(deg):
+    return None if deg is None else math.radians(deg)
+
+
+@options_command(SgiscOptions)
+def sgisc(o: SgiscOptions):
     """Parametric roll (level 1, level 2 checks 1 and 2) and the dead-ship condition (levels 1, 2) of the second-generation
     intact stability criteria."""
-    from ..sgisc import Assessment, Standard, WaveCases, assess_dead_ship, assess_parametric_roll, template_path
+    from ..sgisc import Assessment, WaveCases, template_path
 
-    if standard_template:
+    if o.standard_template:
         typer.echo(template_path().read_text(), nl=False)
         return
-    if source is None or kg is None:
-        _fail("give the hull (a mesh or a CSV table of stations) and --kg [m]; or --standard-template for the empty "
-              "standard file")
-    std = None
-    if standard is not None:
-        try:
-            std = Standard.from_toml(standard)
-        except (ValueError, FileNotFoundError) as exc:
-            _fail(str(exc))  # fail() prints the sentence as it is
-    std_wave = std is not None and std.has("level1_wave")
-    std_diagram = std is not None and std.has("scatter_diagram")
-    parametric = speed is not None or wave_height is not None
-    dead_ship = wind_area is not None or any(v is not None for v in (wind_lever, theta1_deg, x1, x2, k, s,
-                                                                        downflooding_deg, scatter))
-    has_diagram = scatter is not None or std_diagram
-    if not parametric and not dead_ship:
-        _fail("nothing to check: give --speed and --wave-height (parametric roll) and/or --wind-area (dead ship)")
-    if parametric and (speed is None or (wave_height is None and not std_wave)):
-        _fail("parametric roll needs both --speed [m/s] and --wave-height [m] (or the level 1 wave in --standard)")
-    if dead_ship and wind_lever is None:
-        _fail("the dead-ship condition needs --wind-lever [m]: Z, from the centre of the lateral area to the centre "
-              "of the underwater lateral area (about half the draught)")
-    for name, value in (("--theta1-deg", theta1_deg), ("--downflooding-deg", downflooding_deg),
-                        ("--failure-deg", failure_deg), ("--roll-limit-deg", roll_limit_deg)):
-        if value is not None and not 0.0 < value <= 90.0:
-            _fail(f"{name} {value:g} must lie in (0, 90] degrees")
-    level2_only = [name for name, v in (("--hours", hours), ("--wind-speed", wind_speed), ("--failure-deg", failure_deg),
-                                        ("--r-ds0", r_ds0)) if v is not None]
-    if not has_diagram and level2_only:
-        _fail(f"{', '.join(level2_only)} belong to dead-ship level 2: give its sea states with --scatter FILE.csv")
-    if has_diagram and hours is None:
-        _fail("dead-ship level 2 needs the exposure: give --hours (the guideline's exposure time was not found)")
-    if hours is not None and hours <= 0:
-        _fail(f"--hours {hours:g} is not positive; an event needs time to happen, pass the exposure in hours")
+    std = _standard(o)
+    has_diagram = o.scatter is not None or (std is not None and std.has("scatter_diagram"))
+    _check_options(o, std, has_diagram)
     diagram = None
-    if scatter is not None:
+    if o.scatter is not None:
         from .seaway import read_scatter
 
-        diagram = read_scatter(scatter)
+        diagram = read_scatter(o.scatter)
     result = Assessment(standard=std)
     try:
-        table = WaveCases.from_csv(cases) if cases is not None else None
-        h = load_hull(source, units=units, depth=depth, draught=draught, lpp=lpp)
-        if draught is None and h.draught is None:
+        table = WaveCases.from_csv(o.cases) if o.cases is not None else None
+        h = load_hull(o.source, units=o.units, depth=o.depth, draught=o.draught, lpp=o.lpp)
+        if o.draught is None and h.draught is None:
             raise ValueError("a mesh has no design draught: give --draught [m]")
-        if parametric and (table is not None or (std is not None and std.has("level2_cases"))) and omega_n is None \
-                and kxx is None:
-            raise ValueError("level 2 needs the natural roll frequency: give --omega-n [rad/s] or --kxx [m]")
-        if parametric:
-            with status("balancing the hull in the waves ...", console=console):
-                part = assess_parametric_roll(h, kg=kg, wave_height=wave_height, wave_length=wave_length,
-                                              service_speed=speed, r_pr=r_pr, cases=table, r_pr0=r_pr0, r_pr1=r_pr1,
-                                              zeta=zeta, standard=std,
-                                              omega_n=omega_n, kxx=kxx, draught=draught, n_crests=n_crests,
-                                              rho=rho, always_level2=always_level2,
-                                              roll_limit=None if roll_limit_deg is None else math.radians(roll_limit_deg),
-                                              quadratic_damping=quadratic_damping, periods=periods)
-            result.results += part.results
-            result.not_built += part.not_built
-            result.lacking += part.lacking
-        if dead_ship:
-            level1 = dict(lateral_area=wind_area, wind_lever=wind_lever, wind_pressure=wind_pressure,
-                          theta1=None if theta1_deg is None else math.radians(theta1_deg), x1=x1, x2=x2, k=k, s=s,
-                          downflooding_angle=None if downflooding_deg is None else math.radians(downflooding_deg),
-                          draught=draught, rho=rho)
-            level2 = None
-            if has_diagram and roll_model is not None:
-                from ..scenario import Scenario
-
-                model = Scenario.load(roll_model).model.ship()
-                if not hasattr(model, "total_inertia"):
-                    raise ValueError(f"{roll_model.name} carries no hull F4 ([model.wave_moment]) and so no total "
-                                     "inertia: write it with shiproll hull, or give --zeta and --omega-n instead")
-                if zeta is not None:
-                    raise ValueError("--zeta and --roll-model both give the damping of dead-ship level 2: give one")
-                level2 = dict(exposure=3600.0 * hours, realisations=realisations, seed=seed, roll_model=model,
-                              wind_speed=wind_speed, wind_coefficient=wind_coefficient, gusts=gusts, r_ds0=r_ds0,
-                              failure_angle=None if failure_deg is None else math.radians(failure_deg),
-                              n_components=components, gust_components=gust_components)
-            elif has_diagram:
-                if zeta is None or (omega_n is None and kxx is None):
-                    raise ValueError("dead-ship level 2 simulates the hull's roll: give --zeta and --omega-n "
-                                     "[rad/s] or --kxx [m]")
-                level2 = dict(exposure=3600.0 * hours, realisations=realisations, seed=seed, zeta=zeta,
-                              omega_n=omega_n, kxx=kxx, wind_speed=wind_speed, wind_coefficient=wind_coefficient,
-                              gusts=gusts, r_ds0=r_ds0,
-                              failure_angle=None if failure_deg is None else math.radians(failure_deg),
-                              n_components=components, gust_components=gust_components, rho=rho)
-            with status("dead-ship condition ...", console=console):
-                part = assess_dead_ship(h, kg=kg, level1=level1, diagram=diagram, level2=level2,
-                                        always_level2=always_level2, standard=std)
-            result.results += part.results
-            result.not_built += part.not_built
-            result.lacking += part.lacking
+        if o.parametric:
+            _add(result, _parametric_roll(o, h, std, table))
+        if o.dead_ship:
+            _add(result, _dead_ship(o, h, std, diagram, has_diagram))
     except (ValueError, TypeError, FileNotFoundError, OSError) as exc:
         _fail(_words(str(exc)))  # fail() prints the sentence as it is
+    _write(o.output, result)
+
+
+def _standard(o: SgiscOptions):
+    """The hull and KG are given; the standard file read (None without one)."""
+    from ..sgisc import Standard
+
+    if o.source is None or o.kg is None:
+        _fail("give the hull (a mesh or a CSV table of stations) and --kg [m]; or --standard-template for the empty "
+              "standard file")
+    if o.standard is None:
+        return None
+    try:
+        return Standard.from_toml(o.standard)
+    except (ValueError, FileNotFoundError) as exc:
+        _fail(str(exc))  # fail() prints the sentence as it is
+
+
+def _check_options(o: SgiscOptions, std, has_diagram: bool) -> None:
+    """One sentence and exit code 2 where the options given do not make a check."""
+    std_wave = std is not None and std.has("level1_wave")
+    if not o.parametric and not o.dead_ship:
+        _fail("nothing to check: give --speed and --wave-height (parametric roll) and/or --wind-area (dead ship)")
+    if o.parametric and (o.speed is None or (o.wave_height is None and not std_wave)):
+        _fail("parametric roll needs both --speed [m/s] and --wave-height [m] (or the level 1 wave in --standard)")
+    if o.dead_ship and o.wind_lever is None:
+        _fail("the dead-ship condition needs --wind-lever [m]: Z, from the centre of the lateral area to the centre "
+              "of the underwater lateral area (about half the draught)")
+    for name, value in (("--theta1-deg", o.theta1_deg), ("--downflooding-deg", o.downflooding_deg),
+                        ("--failure-deg", o.failure_deg), ("--roll-limit-deg", o.roll_limit_deg)):
+        if value is not None and not 0.0 < value <= 90.0:
+            _fail(f"{name} {value:g} must lie in (0, 90] degrees")
+    level2_only = [name for name, v in (("--hours", o.hours), ("--wind-speed", o.wind_speed),
+                                        ("--failure-deg", o.failure_deg), ("--r-ds0", o.r_ds0)) if v is not None]
+    if not has_diagram and level2_only:
+        _fail(f"{', '.join(level2_only)} belong to dead-ship level 2: give its sea states with --scatter FILE.csv")
+    if has_diagram and o.hours is None:
+        _fail("dead-ship level 2 needs the exposure: give --hours (the guideline's exposure time was not found)")
+    if o.hours is not None and o.hours <= 0:
+        _fail(f"--hours {o.hours:g} is not positive; an event needs time to happen, pass the exposure in hours")
+
+
+def _add(result, part) -> None:
+    result.results += part.results
+    result.not_built += part.not_built
+    result.lacking += part.lacking
+
+
+def _parametric_roll(o: SgiscOptions, h, std, table):
+    """Levels 1 and 2 of parametric roll."""
+    from ..sgisc import assess_parametric_roll
+
+    if (table is not None or (std is not None and std.has("level2_cases"))) and o.omega_n is None and o.kxx is None:
+        raise ValueError("level 2 needs the natural roll frequency: give --omega-n [rad/s] or --kxx [m]")
+    with status("balancing the hull in the waves ...", console=console):
+        return assess_parametric_roll(h, kg=o.kg, wave_height=o.wave_height, wave_length=o.wave_length,
+                                      service_speed=o.speed, r_pr=o.r_pr, cases=table, r_pr0=o.r_pr0, r_pr1=o.r_pr1,
+                                      zeta=o.zeta, standard=std,
+                                      omega_n=o.omega_n, kxx=o.kxx, draught=o.draught, n_crests=o.n_crests,
+                                      rho=o.rho, always_level2=o.always_level2,
+                                      roll_limit=_radians(o.roll_limit_deg),
+                                      quadratic_damping=o.quadratic_damping, periods=o.periods)
+
+
+def _dead_ship(o: SgiscOptions, h, std, diagram, has_diagram: bool):
+    """Levels 1 and 2 of the dead-ship condition."""
+    from ..sgisc import assess_dead_ship
+
+    level1 = dict(lateral_area=o.wind_area, wind_lever=o.wind_lever, wind_pressure=o.wind_pressure,
+                  theta1=_radians(o.theta1_deg), x1=o.x1, x2=o.x2, k=o.k, s=o.s,
+                  downflooding_angle=_radians(o.downflooding_deg), draught=o.draught, rho=o.rho)
+    level2 = _dead_ship_level2(o) if has_diagram else None
+    with status("dead-ship condition ...", console=console):
+        return assess_dead_ship(h, kg=o.kg, level1=level1, diagram=diagram, level2=level2,
+                                always_level2=o.always_level2, standard=std)
+
+
+def _dead_ship_level2(o: SgiscOptions) -> dict:
+    """The run options of dead-ship level 2: the roll-model file's model, or the damping and frequency given."""
+    common = dict(exposure=3600.0 * o.hours, realisations=o.realisations, seed=o.seed)
+    if o.roll_model is not None:
+        from ..scenario import Scenario
+
+        model = Scenario.load(o.roll_model).model.ship()
+        if not hasattr(model, "total_inertia"):
+            raise ValueError(f"{o.roll_model.name} carries no hull F4 ([model.wave_moment]) and so no total "
+                             "inertia: write it with shiproll hull, or give --zeta and --omega-n instead")
+        if o.zeta is not None:
+            raise ValueError("--zeta and --roll-model both give the damping of dead-ship level 2: give one")
+        return dict(**common, roll_model=model,
+                    wind_speed=o.wind_speed, wind_coefficient=o.wind_coefficient, gusts=o.gusts, r_ds0=o.r_ds0,
+                    failure_angle=_radians(o.failure_deg),
+                    n_components=o.components, gust_components=o.gust_components)
+    if o.zeta is None or (o.omega_n is None and o.kxx is None):
+        raise ValueError("dead-ship level 2 simulates the hull's roll: give --zeta and --omega-n "
+                         "[rad/s] or --kxx [m]")
+    return dict(**common, zeta=o.zeta,
+                omega_n=o.omega_n, kxx=o.kxx, wind_speed=o.wind_speed, wind_coefficient=o.wind_coefficient,
+                gusts=o.gusts, r_ds0=o.r_ds0,
+                failure_angle=_radians(o.failure_deg),
+                n_components=o.components, gust_components=o.gust_components, rho=o.rho)
+
+
+def _write(output: Path, result) -> None:
+    """The report, one NetCDF file per level run and the figures into ``output``; the report printed."""
     output.mkdir(parents=True, exist_ok=True)
     text = _words(result.report())
     (output / "report.txt").write_text(text + "\n")
