@@ -316,3 +316,27 @@ def test_bad_input_gets_one_sentence():
     with pytest.raises(ValueError, match="carries no wave excitation"):
         m.regular_wave(0.1, 1.0)
     assert isinstance(m.roll_moment(1.0, 1.0), HarmonicForces)
+
+
+def test_herm_sweep_of_a_coupled_model_equals_the_impedance_solution():
+    """The resonance tools on a coupled model: roll and sway fundamentals and the roll lag through 90 degrees."""
+    from shiproll.resonance import herm_sweep
+
+    m = sway_roll()
+    w = m.natural_roll_frequency * np.array([0.85, 1.0, 1.15])
+    ds = herm_sweep(m, w, 0.05, direction="up", capsize_angle=False)
+    assert ds.attrs["model"] == "coupled: sway roll"
+    for k, wk in enumerate(w):
+        f = m.roll_moment(0.05 * m.effective_roll_inertia, wk)
+        X = np.linalg.solve(-wk**2 * m.inertia - 1j * wk * m.damping + m.stiffness, f.amplitude[0])
+        assert float(ds.roll_amplitude[k]) == pytest.approx(abs(X[1]), rel=1e-5)
+        assert float(ds.sway_amplitude[k]) == pytest.approx(abs(X[0]), rel=1e-4)
+        # x = Re(X exp(-i w t)) lags the moment Re(F exp(-i w t)) by arg(X / F)
+        lag = math.degrees(np.angle(X[1] / f.amplitude[0, 1])) % 360
+        assert float(ds.phase_shift[k]) == pytest.approx(lag, abs=0.05)
+    assert float(ds.phase_shift[0]) < 90 < float(ds.phase_shift[2])
+    assert ds.sway_amplitude.attrs["units"] == "m"
+    with pytest.raises(ValueError, match="a coupled model meets waves on every dof"):
+        from shiproll.waves import TrueSlope
+
+        herm_sweep(m, w, 0.1, wave_moment=TrueSlope(1.0, 1.0))

@@ -413,7 +413,40 @@ def _figure_tank_study_restoring_shapes():
                                        title="restoring")
 
 
+def _coupled_sway_roll():
+    from shiproll.coupled import CoupledModel
+
+    return CoupledModel(("sway", "roll"), mass=np.diag([1e3, 800.0]), added_mass=[[400.0, -50.0], [-50.0, 100.0]],
+                        stiffness=np.diag([300.0, 4000.0]), damping=np.diag([50.0, 150.0]), displacement=1e3)
+
+
+def _figure_coupled_motions():
+    from shiproll.coupled import simulate
+    from shiproll.plotting import coupled
+
+    m = _coupled_sway_roll()
+    import shiproll as sr
+
+    res = simulate(m, m.roll_moment(600.0, 2.0), barrier=sr.Barrier(-0.1, 0.7), t_span=(0.0, 20.0),
+                   t_eval=np.linspace(0.0, 20.0, 801), capsize_angle=False)
+    assert len(res.impacts) >= 3
+    return coupled.motions(res, title="sway and roll")
+
+
+def _figure_coupled_sweep_motions():
+    from shiproll.plotting import coupled
+    from shiproll.resonance import herm_sweep
+
+    m = _coupled_sway_roll()
+    w = m.natural_roll_frequency * np.array([0.8, 0.95, 1.0, 1.05, 1.2])
+    ds = herm_sweep(m, w, 0.05, direction="up", capsize_angle=False, max_cycles=60, steady_rtol=1e-4)
+    single = herm_sweep(m.roll_model(), w, 0.05, direction="up", capsize_angle=False, max_cycles=60, steady_rtol=1e-4)
+    return coupled.sweep_motions(ds, single, title="HERM")
+
+
 FIGURES = {
+    "coupled.motions": _figure_coupled_motions,
+    "coupled.sweep_motions": _figure_coupled_sweep_motions,
     "simulation.time_history": lambda: _simulation_plots().time_history(_capsizing_run(), title="capsize"),
     "simulation.phase_portrait": lambda: _simulation_plots().phase_portrait(_capsizing_run(), title="portrait"),
     "hull.gz_curve": lambda: hull_plots.gz_curve(_Result(), title="KVLCC2"),

@@ -105,6 +105,9 @@ class CoupledResult:
     model: CoupledModel = field(repr=False)
     forces: HarmonicForces = field(repr=False)
     budget: int = field(default=0, repr=False)
+    z: np.ndarray = field(default=None, repr=False)
+    end_state: np.ndarray = field(default=None, repr=False)
+    packed: tuple = field(default=None, repr=False)
 
     @property
     def phi(self) -> np.ndarray:
@@ -124,6 +127,15 @@ class CoupledResult:
     def message(self) -> str:
         cap = "the GZ curve's angle of vanishing stability or the one given"
         return MESSAGES.get(self.status, "status {t}").format(t=self.t_end, cap=cap, budget=self.budget)
+
+    def accelerations(self) -> np.ndarray:
+        """Accelerations of the free dofs at the output times, shape (n_dof, n_t) [m/s^2, rad/s^2]."""
+        sys, lin = self.packed
+        n = len(self.dofs)
+        states = np.ascontiguousarray(np.vstack([self.x, self.v, self.z]).T)
+        out = np.empty_like(states)
+        _cpl.rates(sys, lin, n, self.dofs.index("roll"), np.ascontiguousarray(self.t, float), states, out)
+        return out[:, n:2 * n].T.copy()
 
     def position(self, dof) -> np.ndarray:
         """The time history of one dof [m or rad]."""
@@ -161,7 +173,7 @@ class CoupledResult:
         return motions(self, **kwargs)
 
 
-def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
+def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
              max_step=np.inf, capsize_angle=None, max_steps=2_000_000, chatter_height=None) -> CoupledResult:
     """Simulate the coupled motions of a floating body with nonlinear roll, impacts, sticking and capsize.
 
@@ -175,8 +187,10 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
         One-sided barrier on roll; roll stays on ``phi >= barrier.angle``. Its impacts, chattering and rests follow
         the contact rules of the one-degree-of-freedom engine; an impact is an impulse on roll alone.
     x0, v0 : dict or array_like, optional
-        Initial positions and velocities, ``{"roll": 0.1}`` or one value per free dof [m, rad; m/s, rad/s];
-        the memory starts at rest.
+        Initial positions and velocities, ``{"roll": 0.1}`` or one value per free dof [m, rad; m/s, rad/s].
+    z0 : array_like, optional
+        Initial state of the memory (``CoupledResult.end_state`` of a run to continue from carries it); None: the
+        memory starts at rest (no motion before ``t0``).
     t_span, t_eval, rtol, atol, max_step, max_steps, chatter_height
         As in :func:`shiproll.simulate` (Dormand-Prince 5(4); the error is measured over every state).
     capsize_angle : None, float, (port, starboard) or False
@@ -234,14 +248,17 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
     chatter_height = positive_float("chatter_height", 10.0 * atol if chatter_height is None else chatter_height)
     sys, lin = pack(model, forces, barrier)
     m = lin[3].shape[0]
-    y0 = np.concatenate([x, v, np.zeros(m)])
+    z = np.zeros(m) if z0 is None else finite_array("z0", z0, min_size=0)
+    if z.shape != (m,):
+        raise ValueError(f"z0 must hold the memory's {m} states (a run's end_state[2 * n_dof:]), got {z.size}")
+    y0 = np.concatenate([x, v, z])
     dense_all = t_eval is None
     te = np.zeros(0) if dense_all else np.ascontiguousarray(t_eval)
     max_steps = count("max_steps", max_steps)
     opt = _eng.make_options(rtol=rtol, atol=atol, max_step=max_step_value(max_step), max_work=max_steps,
                             cap_hi=cap_hi, cap_lo=cap_lo, chatter_height=chatter_height, dense_all=dense_all,
                             scheme="dopri5")
-    out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters = _cpl.integrate(
+    out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters, y_end = _cpl.integrate(
         sys, lin, len(dofs), r, y0, float(ts[0]), float(ts[1]), te, opt)
     n = len(dofs)
     out = out[:n_out]
@@ -254,4 +271,5 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
     sticks["kind"] = [STICK_KINDS[int(k)] for k in stk[:n_stk, 3]]
     return CoupledResult(t=out[:, 0].copy(), x=out[:, 1:1 + n].T.copy(), v=out[:, 1 + n:1 + 2 * n].T.copy(), dofs=dofs,
                          impacts=impacts, sticks=sticks, status=int(status), t_end=float(t_end), counters=counters,
-                         model=model, forces=forces, budget=int(max_steps))
+                         model=model, forces=forces, budget=int(max_steps), z=out[:, 1 + 2 * n:].T.copy(),
+                         end_state=y_end.copy(), packed=(sys, lin))

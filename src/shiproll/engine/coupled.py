@@ -261,7 +261,7 @@ def _emit(out, je, t_eval, t, t_end, h, y, k, w, nd):
         th = min(max((t_eval[je] - t) / h, 0.0), 1.0) if h > 0.0 else 0.0
         dense(k, h, y, th, w)
         out[je, 0] = t_eval[je]
-        for i in range(2 * nd):
+        for i in range(w.shape[0]):
             out[je, 1 + i] = w[i]
         je += 1
     return je
@@ -272,7 +272,7 @@ def _emit_state(out, je, t_eval, t_end, y, nd):
     """Fill the requested output times up to ``t_end`` with the state ``y`` (a step of length zero)."""
     while je < t_eval.shape[0] and t_eval[je] <= t_end:
         out[je, 0] = t_eval[je]
-        for i in range(2 * nd):
+        for i in range(y.shape[0]):
             out[je, 1 + i] = y[i]
         je += 1
     return je
@@ -296,8 +296,8 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     ``lin = (P, Q, R, A_m, B_m, W_cos, W_sin, w, omega)``: ``W (C, D, C_m)``, the memory's ``A_m``, ``B_m``,
     the accelerations ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``, the
     impulse direction ``w``; ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
-    Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters)``; ``out`` rows are
-    ``(t, x..., x'...)``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
+    Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters, y_end)``; ``out`` rows are
+    ``(t, x..., x'..., z...)``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
     ``(start, end, phi, kind)``, ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
     """
     wq = lin[7]
@@ -310,7 +310,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     w = np.empty(n)
     z = np.empty(n)
     e = np.empty(n)
-    row = np.empty(1 + 2 * nd)
+    row = np.empty(1 + n)
     has_bar = sys[HASBAR] != 0.0
     phib = sys[PHIB]
     mf = sys[MF]
@@ -318,7 +318,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     watch_v = has_bar or mf != 0.0 or sys[QA] != 0.0 or np.isfinite(opt.cap_hi) or np.isfinite(opt.cap_lo)
     hold_dt = sys[STUCKDT]
 
-    out = np.empty((1024, 1 + 2 * nd)) if dense_all else np.empty((t_eval.shape[0], 1 + 2 * nd))
+    out = np.empty((1024, 1 + n)) if dense_all else np.empty((t_eval.shape[0], 1 + n))
     imp = np.empty((64, 4))
     stk = np.empty((16, 4))
     n_out = n_imp = n_stk = np.int64(0)
@@ -330,7 +330,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     action, at_barrier = start_action(y[r], y[nd + r], sys)
     if dense_all:
         row[0] = t
-        row[1:] = y[:2 * nd]
+        row[1:] = y
         out, n_out = _push(out, n_out, row)
     else:
         n_out = _emit_state(out, n_out, t_eval, t0, y, nd)
@@ -354,7 +354,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
             imp, n_imp = _push(imp, n_imp, np.array([t, phib, v_minus, y[nd + r]]))
             if dense_all:
                 row[0] = t
-                row[1:] = y[:2 * nd]
+                row[1:] = y
                 out, n_out = _push(out, n_out, row)
             need_f0 = True
             if outcome == FLY:
@@ -462,7 +462,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
             t = t_stop
             if dense_all:
                 row[0] = t
-                row[1:] = y[:2 * nd]
+                row[1:] = y
                 out, n_out = _push(out, n_out, row)
             factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
             h = hstep * (min(factor, 1.0) if rejected else factor)
@@ -490,7 +490,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
                 k[0, i] = k[6, i]
             if dense_all:
                 row[0] = t
-                row[1:] = y[:2 * nd]
+                row[1:] = y
                 out, n_out = _push(out, n_out, row)
             factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
             if rejected:
@@ -517,9 +517,21 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
         work += 1
         if dense_all:
             row[0] = t
-            row[1:] = y[:2 * nd]
+            row[1:] = y
             out, n_out = _push(out, n_out, row)
         action = ev_act
 
     counters = np.array([nfev, nacc, nrej, work], dtype=np.int64)
-    return out, n_out, imp, n_imp, stk, n_stk, status, t, counters
+    return out, n_out, imp, n_imp, stk, n_stk, status, t, counters, y
+
+
+@njit(**_JIT)
+def rates(sys, lin, nd, r, t, states, out):
+    """``dy/dt`` at the rows of ``states`` (n_t, n) and times ``t`` into ``out``, roll on the branch of its
+    velocity's sign (a rest, ``x_r' = 0``, is taken as held when the free force lies in the friction band)."""
+    mf = sys[MF]
+    for k in range(t.shape[0]):
+        y = states[k]
+        v = y[nd + r]
+        held = v == 0.0 and rest_direction(_free(t[k], y, sys, lin, nd, r), mf, False) == 0.0
+        rhs(t[k], y, 1.0 if v >= 0.0 else -1.0, held, sys, lin, nd, r, out[k])

@@ -13,7 +13,9 @@ Every function takes ``ax=`` (a new figure is made when None) and returns the fi
 * :mod:`.sgisc` — the stability criteria: ``weather_criterion``, ``sea_states``, ``check1_cases``, ``check2_speeds``;
 * :mod:`.hull` — a hull's roll model: ``gz_curve``, ``radiation``, ``damping_components``;
 * :mod:`.seakeeping` — coupled seakeeping: ``rao_comparison``, predicted against measured RAOs;
-* :mod:`.tank_study` — the tank consistency study: ``outcome_map``, ``band_chart``, ``restoring_shapes``.
+* :mod:`.tank_study` — the tank consistency study: ``outcome_map``, ``band_chart``, ``restoring_shapes``;
+* :mod:`.coupled` — coupled motions in the time domain: ``motions`` (every dof over time), ``sweep_motions``
+  (a HERM sweep of a coupled model beside the roll-alone one); both draw several panels, so they make their figure.
 
 For developers
 --------------
@@ -22,8 +24,8 @@ module with functions that take its results and return a figure, using :mod:`._a
 angle scaling and the labels. The command line only selects the backend and saves.
 """
 
-from . import basins, hull, parametric, records, resonance, seakeeping, seaway, sgisc, simulation, tank_study
+from . import basins, coupled, hull, parametric, records, resonance, seakeeping, seaway, sgisc, simulation, tank_study
 from .simulation import phase_portrait, time_history
 
-__all__ = ["basins", "hull", "parametric", "records", "resonance", "seakeeping", "seaway", "sgisc", "simulation",
+__all__ = ["basins", "coupled", "hull", "parametric", "records", "resonance", "seakeeping", "seaway", "sgisc", "simulation",
            "tank_study", "time_history", "phase_portrait"]

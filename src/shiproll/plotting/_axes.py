@@ -36,8 +36,9 @@ def portrait_labels(ax, k, unit, barrier_angle, title):
         ax.set_title(title, loc="left", fontsize="medium")
 
 
-def legend_below(ax, ncols=4):
-    """A frameless legend under the axes, clear of its tick labels and x label.
+def legend_below(ax, ncols=4, handles=None, labels=None):
+    """A frameless legend under the axes, clear of its tick labels and x label (of ``handles`` and ``labels``
+    drawn elsewhere when given, e.g. in the top panel of a column).
 
     The gap is measured in points from the tick and label sizes (call it after ``set_xlabel``), so the legend
     keeps clear of the label however short the axes is.
@@ -53,5 +54,6 @@ def legend_below(ax, ncols=4):
     lines = label.get_text().count("\n") + 1 if label.get_text() else 0
     gap = ticks + (rc["axes.labelpad"] + 1.25 * label.get_size() * lines if lines else 0.0) + 2.0
     below = ax.transAxes + ScaledTranslation(0.0, -gap / 72.0, ax.figure.dpi_scale_trans)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below, fontsize="small", frameon=False,
-              ncols=ncols, borderaxespad=0.0)
+    extra = () if handles is None else (handles, labels)
+    ax.legend(*extra, loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below, fontsize="small",
+              frameon=False, ncols=ncols, borderaxespad=0.0)

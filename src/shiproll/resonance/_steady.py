@@ -38,11 +38,57 @@ class SteadyRun:
     reason: str                 # '' when steady, else why not (or why it failed)
     steady: bool
     cycles_run: int
-    end_state: tuple | None     # (phi, dphi) at the end, to start the next frequency
+    end_state: tuple | None     # (phi, dphi) at the end (a coupled model's whole state), to start the next frequency
     t: np.ndarray | None = None
     phi: np.ndarray | None = None
     dphi: np.ndarray | None = None
     acc: np.ndarray | None = None
+    others: dict | None = None  # a coupled model's other dofs over the window: {dof: position}
+
+
+def is_coupled(model) -> bool:
+    """Whether ``model`` is a :class:`shiproll.coupled.CoupledModel` (roll among other dofs)."""
+    from ..coupled import CoupledModel
+
+    return isinstance(model, CoupledModel)
+
+
+def roll_part(model):
+    """The :class:`~shiproll.RollModel` whose restoring and friction the analysis reads: the model itself, or a
+    coupled model's roll per unit effective roll inertia."""
+    return model.roll_model() if is_coupled(model) else model
+
+
+def start_state(model, y0):
+    """The state a sweep starts from: ``(phi, dphi)``, or a coupled model's whole state with roll at ``y0``."""
+    if not is_coupled(model):
+        return y0
+    n = len(model.dofs)
+    m = model.memory.order if model.memory is not None else 0
+    state = np.zeros(2 * n + m)
+    state[model.roll_index], state[n + model.roll_index] = y0
+    return state
+
+
+def _block(model, m0, omega, state, t_eval, barrier, sim):
+    """One block of whole cycles: ``(status, message, t, phi, dphi, acc, end_state, others)``."""
+    if not is_coupled(model):
+        res = simulate(model, HarmonicMoment(m0, omega), barrier=barrier, y0=state, t_span=(t_eval[0], t_eval[-1]),
+                       t_eval=t_eval, **sim)
+        if res.status != 0 or res.t.size != t_eval.size:
+            return res.status, res.message, None, None, None, None, None, None
+        return 0, "", res.t, res.phi, res.dphi, res.roll_acceleration(), (float(res.phi[-1]), float(res.dphi[-1])), {}
+    from ..coupled import simulate as coupled_simulate
+
+    n = len(model.dofs)
+    r = model.roll_index
+    forces = model.roll_moment(m0 * model.effective_roll_inertia, omega)
+    res = coupled_simulate(model, forces, barrier=barrier, x0=state[:n], v0=state[n:2 * n], z0=state[2 * n:],
+                           t_span=(t_eval[0], t_eval[-1]), t_eval=t_eval, **sim)
+    if res.status != 0 or res.t.size != t_eval.size:
+        return res.status, res.message, None, None, None, None, None, None
+    others = {d: res.x[i] for i, d in enumerate(model.dofs) if i != r}
+    return 0, "", res.t, res.phi, res.dphi, res.accelerations()[r], res.end_state, others
 
 
 def _cycle_stats(phi: np.ndarray, spc: int) -> tuple[np.ndarray, np.ndarray]:
@@ -70,8 +116,7 @@ def run_to_steady(model, m0, omega, y0, *, cycles, samples_per_cycle, steady_rto
     """
     period = 2.0 * math.pi / omega
     spc = samples_per_cycle
-    exc = HarmonicMoment(m0, omega)
-    state = (float(y0[0]), float(y0[1]))
+    state = y0 if is_coupled(model) else (float(y0[0]), float(y0[1]))
     amps: list[float] = []
     means: list[float] = []
     keep: list[tuple] = []              # sample blocks (t, phi, dphi, acc) covering at least the last cycles
@@ -84,18 +129,18 @@ def run_to_steady(model, m0, omega, y0, *, cycles, samples_per_cycle, steady_rto
         try:
             with warnings.catch_warnings():  # the state is this run's own (a large roll), not a user's angle
                 warnings.filterwarnings("ignore", message="initial roll angle .* looks like degrees")
-                res = simulate(model, exc, barrier=barrier, y0=state, t_span=(t_eval[0], t_eval[-1]),
-                               t_eval=t_eval, **sim)
+                status, message, t, phi, dphi, acc, end, others = _block(model, m0, omega, state, t_eval, barrier, sim)
         except ValueError as err:
             return SteadyRun(-10, f"cannot simulate: {err}", False, done, None)
-        if res.status != 0 or res.t.size != t_eval.size:
-            return SteadyRun(res.status if res.status != 0 else -10, res.message, False, done + n, None)
-        a, m = _cycle_stats(res.phi, spc)
+        if t is None:
+            return SteadyRun(status if status != 0 else -10, message, False, done + n, None)
+        a, m = _cycle_stats(phi, spc)
         amps += a.tolist()
         means += m.tolist()
-        keep.append((res.t, res.phi, res.dphi, res.roll_acceleration()))
+        keep.append((t, phi, dphi, acc, *others.values()))
         keep = keep[-(cycles // n + 2):]
-        state = (float(res.phi[-1]), float(res.dphi[-1]))
+        names = list(others)
+        state = end
         done += n
         if len(amps) > cycles:
             change = _steady_change(amps, means, cycles, steady_atol / max(steady_rtol, 1e-300))
@@ -104,13 +149,13 @@ def run_to_steady(model, m0, omega, y0, *, cycles, samples_per_cycle, steady_rto
     steady = change <= steady_rtol
     reason = "" if steady else (f"not steady after {done} cycles (the cap max_cycles): amplitude or mean still "
                                 f"changes by {change:.2g} relative from cycle to cycle")
-    window = [np.concatenate([blk[i][(1 if k else 0):] for k, blk in enumerate(keep)]) for i in range(4)]
+    window = [np.concatenate([blk[i][(1 if k else 0):] for k, blk in enumerate(keep)]) for i in range(len(keep[0]))]
     cut = window[0].size - (cycles * spc + 1)
     if cut < 0:
         return SteadyRun(-10, f"only {done} cycles could be run but {cycles} are analysed; raise max_cycles",
                          False, done, state)
-    t, phi, dphi, acc = (x[cut:] for x in window)
-    return SteadyRun(0, reason, steady, done, state, t, phi, dphi, acc)
+    t, phi, dphi, acc, *rest = (x[cut:] for x in window)
+    return SteadyRun(0, reason, steady, done, state, t, phi, dphi, acc, dict(zip(names, rest)))
 
 
 def _peak_amplitude(t, phi) -> float:
@@ -134,6 +179,11 @@ def analyse(run: SteadyRun, model, m0, omega, scale, cycles) -> tuple[dict, list
     notes: list[str] = []
     out = dict.fromkeys(QUANTITIES, math.nan)
     moment = scale * m0 * np.sin(omega * t)
+    for dof, x in (run.others or {}).items():   # a coupled model's other dofs: their fundamental and its lag
+        other = fundamental(t, x, omega)
+        out[f"{dof}_amplitude"] = other.amplitude
+        out[f"{dof}_phase_shift"] = phase_shift(t, moment, x, omega) if other.amplitude > 0 else math.nan
+    model = roll_part(model)
     fit = fundamental(t, phi, omega)
     out.update(roll_amplitude=fit.amplitude, roll_mean=fit.mean, roll_peak_amplitude=_peak_amplitude(t, phi),
                moment_amplitude=scale * abs(m0))

@@ -26,7 +26,7 @@ import xarray as xr
 from .._metadata import attrs
 from .._validation import finite_array, finite_float, pair, positive_float, tolerance, warn_if_degrees
 from ..model import RollModel
-from ._steady import QUANTITIES, analyse, run_to_steady
+from ._steady import QUANTITIES, analyse, is_coupled, roll_part, run_to_steady, start_state
 from .branches import hysteresis
 
 __all__ = ["herm_sweep"]
@@ -84,8 +84,8 @@ def _one_sweep(model, w_order, m0s, scale, y0, opts, trace_idx, cycles):
                 found, more = analyse(run, model, m0, float(omega), scale, cycles)
             except (ValueError, FloatingPointError) as err:          # kept as data, never aborts the sweep
                 found, more = dict.fromkeys(QUANTITIES, math.nan), [f"analysis failed: {err}"]
-            for q in QUANTITIES:
-                values[q][k] = found[q]
+            for q in found:
+                values.setdefault(q, np.full(w_order.size, math.nan))[k] = found[q]
             notes += more
             if k in trace_idx:
                 traces[k] = (scale * m0 * np.sin(omega * run.t), run.phi, run.acc)
@@ -104,8 +104,11 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
 
     Parameters
     ----------
-    model : RollModel
-        The roll model (per unit total inertia).
+    model : RollModel or shiproll.coupled.CoupledModel
+        The roll model (per unit total inertia), or a coupled model (Cummins' equations with nonlinear roll), whose
+        moments are then per unit effective roll inertia (``model.effective_roll_inertia``; give it as
+        ``inertia`` for moments in N m) and whose other dofs' fundamentals are reported as ``<dof>_amplitude`` [m,
+        rad] and ``<dof>_phase_shift`` [deg] behind the moment.
     omegas : array_like, shape (n,)
         Forcing frequencies [rad/s], positive and strictly increasing.
     moment : float or array_like
@@ -173,8 +176,13 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
     if not (math.isfinite(hysteresis_rtol) and 0.0 < hysteresis_rtol < 1.0):
         raise ValueError(f"hysteresis_rtol must be a fraction between 0 and 1 (the relative difference of the up and "
                          f"down amplitudes that counts as two branches), got {hysteresis_rtol!r}; pass e.g. 0.01")
-    if not isinstance(model, RollModel):
-        raise TypeError(f"model must be a shiproll.RollModel, got {type(model).__name__}")
+    coupled = is_coupled(model)
+    if not (isinstance(model, RollModel) or coupled):
+        raise TypeError(f"model must be a shiproll.RollModel or a shiproll.coupled.CoupledModel, got "
+                        f"{type(model).__name__}")
+    if coupled and transfer is not None:
+        raise ValueError("a coupled model meets waves on every dof: sweep it with a roll moment (no wave_moment), or "
+                         "run regular waves with shiproll.coupled.simulate and CoupledModel.regular_wave")
     w = _check_omegas(omegas)
     if direction not in DIRECTIONS:
         raise ValueError(f"direction must be one of {DIRECTIONS}, got {direction!r}; pass direction='both'")
@@ -195,12 +203,14 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
                 barrier=barrier, capsize_angle=capsize_angle)
     y0 = tuple(float(x) for x in pair("y0", y0, "roll angle [rad], roll velocity [rad/s]"))
     warn_if_degrees("y0[0]", y0[0])  # the user's angle, once; the states carried over are the sweep's own
+    y0 = start_state(model, y0)
     trace_idx = [] if trace_omegas is None else sorted({int(np.argmin(np.abs(w - finite_float("trace_omegas", x))))
                                                         for x in np.atleast_1d(trace_omegas)})
     dirs = ["up", "down"] if direction == "both" else [direction]
     per_unit = inertia is None
 
-    data = {name: np.full((len(dirs), levels.size, w.size), math.nan) for name in QUANTITIES}
+    extra = [f"{d}_{q}" for d in model.dofs if d != "roll" for q in ("amplitude", "phase_shift")] if coupled else []
+    data = {name: np.full((len(dirs), levels.size, w.size), math.nan) for name in (*QUANTITIES, *extra)}
     flag_dtypes = {"steady_state": bool, "cycles_run": np.int64, "status": np.int64, "reason": object}
     flags = {name: np.zeros((len(dirs), levels.size, w.size), dt) for name, dt in flag_dtypes.items()}
     trace = {name: np.full((len(dirs), levels.size, len(trace_idx), cycles * spc + 1), math.nan) for name in _TRACES}
@@ -211,7 +221,7 @@ def herm_sweep(model, omegas, moment, direction="both", cycles=4, inertia=None, 
             order = np.arange(w.size) if name == "up" else np.arange(w.size)[::-1]
             slots = {int(np.flatnonzero(order == i)[0]): s for s, i in enumerate(trace_idx)}
             vals, fl, tr, state = _one_sweep(model, w[order], m0[order], scale, state, opts, slots, cycles)
-            for q in QUANTITIES:
+            for q in data:
                 data[q][d, j, order] = vals[q]
             for q in flags:
                 flags[q][d, j, order] = fl[q]
@@ -267,7 +277,7 @@ def _dataset(w, levels, dirs, data, flags, trace, trace_idx, per_unit, cycles, o
              model, inertia) -> xr.Dataset:
     dims = ("direction", "moment", "omega")
     ds = xr.Dataset(coords=_coords(w, levels, dirs, per_unit))
-    for q in QUANTITIES:
+    for q in data:
         ds[q] = (dims, data[q], _var_attrs(q, per_unit))
     for q, x in flags.items():
         ds[q] = (dims, x.astype(str) if q == "reason" else x, attrs(q))
@@ -299,7 +309,11 @@ def _dataset(w, levels, dirs, data, flags, trace, trace_idx, per_unit, cycles, o
                          "after a failed point the next starts from y0",
         "failed_points": int((ds["status"] != 0).sum()),
         "unsteady_points": int(((ds["status"] == 0) & ~ds["steady_state"]).sum()),
-        "omega_n": model.omega_n, "zeta": model.zeta, "quadratic_damping": model.quadratic_damping,
-        "cubic_damping": model.cubic_damping, "coulomb": model.coulomb,
+        "omega_n": roll_part(model).omega_n, "zeta": roll_part(model).zeta,
+        "quadratic_damping": roll_part(model).quadratic_damping, "cubic_damping": roll_part(model).cubic_damping,
+        "coulomb": roll_part(model).coulomb,
     })
+    if is_coupled(model):
+        ds.attrs.update(model="coupled: " + " ".join(model.dofs), effective_roll_inertia=model.effective_roll_inertia,
+                        moments="per unit effective roll inertia" if per_unit else ds.attrs["moments"])
     return ds
