@@ -202,7 +202,8 @@ def test_other_bad_input():
         herm_sweep(LINEAR, [1.0], 0.0)
     with pytest.raises(ValueError, match=r"inertia must be positive"):
         herm_sweep(LINEAR, [1.0], M0, inertia=-1.0)
-    with pytest.raises(TypeError, match=r"model must be a shiproll.RollModel, got dict"):
+    with pytest.raises(TypeError, match=r"model must be a shiproll.RollModel or a shiproll.coupled.CoupledModel, "
+                                        r"got dict"):
         herm_sweep({}, [1.0], M0)
     with pytest.raises(ValueError, match=r"ratio must be greater than 1, got 0; pass the refinement ratio"):
         integrator_order_study(LINEAR, sr.HarmonicMoment(0.1, 0.9), dt=0.05, ratio=0.0)
