@@ -340,3 +340,38 @@ def test_herm_sweep_of_a_coupled_model_equals_the_impedance_solution():
         from shiproll.waves import TrueSlope
 
         herm_sweep(m, w, 0.1, wave_moment=TrueSlope(1.0, 1.0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("free", [("sway", "heave", "roll", "yaw"), ("surge", "sway", "heave", "roll", "pitch", "yaw")])
+def test_linear_limit_in_oblique_waves_equals_the_frequency_domain_raos(tmp_path, free):
+    """Oblique waves (60 deg off the bow quarter): every free dof's steady amplitude and phase within 1 %."""
+    from shiproll.hull import Hull, cummins_model
+    from shiproll.hull.seakeeping import hydrodynamics, hydrostatic_stiffness, mass_matrix, solve_motions
+
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(10, 6, 4))
+    om = np.linspace(0.1, 3.6, 36)
+    heading = math.radians(120.0)
+    inertia = dict(kxx=1.6, kyy=2.9, kzz=3.0)
+    m = cummins_model(box, kg=1.0, free=free, omegas=om, heading=heading, damping="none", lid=True, cache_dir=tmp_path,
+                      progress=False, tol=0.003, max_order=20, **inertia)
+    hydro = hydrodynamics(box, om, kg=1.0, dofs=m.dofs, heading=heading, lid=True, cache_dir=tmp_path, progress=False)
+    r = m.roll_index
+    b_roll = np.zeros((len(free), len(free)))
+    b_roll[r, r] = 400.0
+    lin = replace(m, gz=None, damping=b_roll)
+    fd = solve_motions(hydro, mass_matrix(m.displacement, dofs=m.dofs, **inertia),
+                       hydrostatic_stiffness(box, kg=1.0, dofs=m.dofs), dampers={"roll": 400.0})
+    for w in (om[8], om[14]):
+        T = 2 * math.pi / w
+        t = np.linspace(290 * T, 300 * T, 1001)
+        res = simulate(lin, lin.regular_wave(1e-3, w, heading), t_span=(0.0, t[-1]), t_eval=t, rtol=1e-9, atol=1e-13,
+                       capsize_angle=False)
+        G = np.column_stack([np.ones_like(t), t, np.cos(w * t), np.sin(w * t)])   # surge, sway, yaw drift: a trend
+        co = np.linalg.lstsq(G, res.x.T, rcond=None)[0]
+        X = (co[2] + 1j * co[3]) / 1e-3
+        R = fd.rao.sel(omega=w, wave_heading=heading).values
+        big = np.abs(R) > 1e-3 * np.abs(R).max()          # dofs the wave moves at all
+        np.testing.assert_allclose(np.abs(X[big]), np.abs(R[big]), rtol=0.01)
+        assert np.abs(np.angle(X[big] / R[big])).max() < math.radians(1.0)
