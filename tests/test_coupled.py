@@ -375,3 +375,59 @@ def test_linear_limit_in_oblique_waves_equals_the_frequency_domain_raos(tmp_path
         big = np.abs(R) > 1e-3 * np.abs(R).max()          # dofs the wave moves at all
         np.testing.assert_allclose(np.abs(X[big]), np.abs(R[big]), rtol=0.01)
         assert np.abs(np.angle(X[big] / R[big])).max() < math.radians(1.0)
+
+
+# ------------------------------------------------------------------ the model as a file, and the coupled scenario
+def test_a_model_from_the_hull_travels_as_a_file(box_model, tmp_path):
+    """Matrices, memory (poles, residues), GZ and excitation written and read back: the same run, bit for bit."""
+    box, om, cache, m = box_model
+    back = CoupledModel.from_netcdf(m.to_netcdf(tmp_path / "box.nc"))
+    assert back.dofs == m.dofs and back.memory.order == m.memory.order
+    f0, f1 = m.regular_wave(0.05, 1.5), back.regular_wave(0.05, 1.5)
+    np.testing.assert_array_equal(f0.amplitude, f1.amplitude)
+    kw = dict(t_span=(0.0, 30.0), t_eval=np.linspace(0.0, 30.0, 301), capsize_angle=False)
+    np.testing.assert_array_equal(simulate(m, f0, **kw).x, simulate(back, f1, **kw).x)
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "box.nc", engine="h5netcdf") as ds:
+        assert all("units" in ds[v].attrs and "long_name" in ds[v].attrs for v in ds.data_vars)
+
+
+def test_shiproll_simulate_runs_a_coupled_scenario(tmp_path):
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+
+    sway_roll(friction_moment=5.0).to_netcdf(tmp_path / "sway_roll.nc")
+    (tmp_path / "herm.toml").write_text('''name = "sway and roll under a roll moment"
+[coupled]
+model = "sway_roll.nc"
+initial = { sway = 0.01 }
+[[coupled.roll_moment]]
+amplitude = 300.0
+omega = 2.0
+[barrier]
+angle_deg = -3
+restitution = 0.7
+[simulation]
+t_end = 30.0
+output_step = 0.05
+capsize_angle_deg = 80
+''')
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["simulate", str(tmp_path / "herm.toml"), "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    import json
+
+    import xarray as xr
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["dofs"] == "sway roll" and summary["impacts"] > 5 and summary["max_abs_sway"] > 0.0
+    assert (out / "motions.png").is_file()
+    with xr.open_dataset(out / "result.nc", engine="h5netcdf") as ds:
+        assert ds.sway.attrs["units"] == "m" and ds.roll_angle.attrs["units"] == "rad"
+        assert float(ds.sway[0]) == 0.01
+    (tmp_path / "bad.toml").write_text('[coupled]\nmodel = "sway_roll.nc"\n[model]\nomega_n = 1.0\n'
+                                       '[simulation]\nt_end = 1.0\n')
+    bad = CliRunner().invoke(app, ["simulate", str(tmp_path / "bad.toml"), "-o", str(out)])
+    assert bad.exit_code != 0 and "give exactly one of [model] (roll alone) and [coupled]" in bad.output

@@ -308,16 +308,95 @@ class SimulationSpec(_Spec):
         return kw
 
 
+class RollMomentSpec(_Spec):
+    amplitude: float = Field(description="roll moment amplitude [N m]: amplitude sin(omega t + phase)")
+    omega: float = Field(gt=0, description="[rad/s]")
+    phase: float | None = None
+    phase_deg: float | None = None
+
+    @model_validator(mode="after")
+    def _phase_in_radians(self):
+        _radians("phase", self.phase, 2 * math.pi, "phase")
+        return self
+
+
+class CoupledWaveSpec(_Spec):
+    amplitude: float = Field(ge=0, description="wave amplitude [m]: amplitude cos(omega t + phase) at G")
+    omega: float = Field(gt=0, description="[rad/s]")
+    phase: float | None = None
+    phase_deg: float | None = None
+    heading_deg: float = Field(90.0, description="direction the waves travel to [deg], 90: beam seas from starboard")
+
+    @model_validator(mode="after")
+    def _phase_in_radians(self):
+        _radians("phase", self.phase, 2 * math.pi, "phase")
+        return self
+
+
+class CoupledIrregularSpec(_Spec):
+    hs: float = Field(gt=0, description="significant wave height [m]")
+    tp: float = Field(gt=0, description="peak period [s]")
+    gamma: float = Field(3.3, ge=1)
+    n_components: int = Field(200, ge=1)
+    seed: int = Field(0, ge=0)
+    heading_deg: float = Field(90.0, description="[deg]")
+
+
+class CoupledSpec(_Spec):
+    """A coupled model (Cummins' equations of a hull, written by ``shiproll hull --coupled``) and its forces."""
+
+    model: str = Field(description="the coupled model's NetCDF file, relative to the scenario file")
+    roll_moment: list[RollMomentSpec] = []
+    waves: list[CoupledWaveSpec] = []
+    irregular: CoupledIrregularSpec | None = None
+    initial: dict[str, float] = Field({}, description="initial positions of the other dofs {dof: value} [m, rad]")
+
+    def build(self, base: Path):
+        """``(model, forces)`` with the model file read relative to ``base``."""
+        from .coupled import CoupledModel
+
+        path = Path(self.model)
+        model = CoupledModel.from_netcdf(path if path.is_absolute() else base / path)
+        forces = []
+        for m in self.roll_moment:
+            forces.append(model.roll_moment(m.amplitude, m.omega, _angle(m.__dict__, "phase", 0.0)))
+        for w in self.waves:
+            forces.append(model.regular_wave(w.amplitude, w.omega, math.radians(w.heading_deg),
+                                             _angle(w.__dict__, "phase", 0.0)))
+        if self.irregular is not None:
+            i = self.irregular
+            forces.append(model.irregular_sea(i.hs, i.tp, gamma=i.gamma, n_components=i.n_components, seed=i.seed,
+                                              heading=math.radians(i.heading_deg)))
+        total = None
+        for f in forces:
+            total = f if total is None else total + f
+        return model, total
+
+
 class Scenario(_Spec):
     """A whole scenario; ``Scenario.load(path)`` reads a TOML file, ``run()`` simulates it."""
 
     name: str = ""
     description: str = ""
     shows: str = Field("", description="what the case shows, in one sentence (printed by shiproll demo)")
-    model: ModelSpec
+    model: ModelSpec | None = None
+    coupled: CoupledSpec | None = None
     excitation: ExcitationSpec = ExcitationSpec()
     barrier: BarrierSpec | None = None
     simulation: SimulationSpec
+    base: str = Field("", exclude=True, description="the folder relative paths are read from (the file's own)")
+
+    @model_validator(mode="after")
+    def _one_model(self):
+        if (self.model is None) == (self.coupled is None):
+            raise ValueError("give exactly one of [model] (roll alone) and [coupled] (a coupled model file)")
+        if self.coupled is not None:
+            if self.excitation != ExcitationSpec():
+                raise ValueError("[excitation] moves the roll-alone model; a [coupled] scenario takes its forces "
+                                 "from [[coupled.roll_moment]], [[coupled.waves]] and [coupled.irregular]")
+            if self.simulation.formulation != "event":
+                raise ValueError("a [coupled] scenario runs the event formulation; drop simulation.formulation")
+        return self
 
     @classmethod
     def load(cls, path) -> "Scenario":
@@ -328,6 +407,7 @@ class Scenario(_Spec):
             data = tomllib.loads(path.read_text())
         except tomllib.TOMLDecodeError as exc:
             raise ScenarioError(f"{path}: not valid TOML ({exc}); fix the syntax at that place") from None
+        data.setdefault("base", str(path.resolve().parent))
         return cls.from_dict(data, source=str(path))
 
     @classmethod
@@ -340,6 +420,9 @@ class Scenario(_Spec):
     def build(self):
         """``(model, excitation, barrier, simulate kwargs)``; waves act through the model's wave moment where
         it carries one (``[model.wave_moment]``), otherwise through the tank's wave-slope formula."""
+        if self.coupled is not None:
+            raise ValueError("a [coupled] scenario has no roll-alone model to build; run it (Scenario.run) or read "
+                             "its model with shiproll.coupled.CoupledModel.from_netcdf")
         table = None if self.model.wave_moment is None else self.model.wave_moment.build()
         return self.model.build(), self.excitation.build(table), (self.barrier.build() if self.barrier else None), \
             self.simulation.kwargs()
@@ -353,14 +436,34 @@ class Scenario(_Spec):
                                 TankSlope.name + f" (alpha0 = {parts[0].alpha0 if parts[0].alpha0 is not None else 1.0:g})")
 
     def run(self):
-        """Simulate the scenario; returns a :class:`~shiproll.SimulationResult`."""
+        """Simulate the scenario; returns a :class:`~shiproll.SimulationResult`, or for a ``[coupled]`` scenario a
+        :class:`~shiproll.coupled.CoupledResult`."""
+        if self.coupled is not None:
+            return self._run_coupled()
         from .simulate import simulate
 
         model, excitation, barrier, kw = self.build()
         return simulate(model, excitation, barrier=barrier, **kw)
 
+    def _run_coupled(self):
+        from .coupled import simulate as coupled_simulate
+
+        model, forces = self.coupled.build(Path(self.base or "."))
+        kw = self.simulation.kwargs()
+        phi0, dphi0 = kw.pop("y0")
+        kw.pop("formulation")
+        x0 = {d: v for d, v in self.coupled.initial.items()}
+        x0["roll"] = phi0
+        return coupled_simulate(model, forces, barrier=self.barrier.build() if self.barrier else None, x0=x0,
+                                v0={"roll": dphi0}, **kw)
+
     def forcing_omega(self) -> float:
         """Frequency of the largest harmonic term of the excitation [rad/s] (NaN if none)."""
+        if self.coupled is not None:
+            model, forces = self.coupled.build(Path(self.base or "."))
+            if forces is None:
+                return math.nan
+            return float(forces.omega[int(np.argmax(np.abs(forces.amplitude).max(axis=1)))])
         model, exc, _, _ = self.build()
         if exc is None:
             return math.nan

@@ -32,6 +32,11 @@ def write_run(scenario, result, out: Path) -> dict:
     omega = scenario.forcing_omega()
     summary = {"case": out.name, "scenario": scenario.name, **result.summary(2 * math.pi / omega if math.isfinite(omega) else None)}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    if scenario.coupled is not None:   # every free dof over time, impacts marked on roll
+        from ..plotting.coupled import motions
+
+        save_figure(motions(result, title=scenario.name or None), out / "motions.png")
+        return summary
     save_figure(plotting.time_history(result, title=scenario.name or None), out / "time_history.png")
     save_figure(plotting.phase_portrait(result, title=scenario.name or None, skip=0.0), out / "phase_portrait.png")
     return summary
@@ -82,7 +87,8 @@ def simulate(
     output: Path = typer.Option(Path("shiproll-out"), "-o", "--output", help="folder for result.nc, summary.json and PNGs"),
     t_end: float = typer.Option(None, "--t-end", help="override the end time [s]"),
 ):
-    """Simulate a scenario; write result.nc (NetCDF), summary.json and time-history / phase-portrait PNGs."""
+    """Simulate a scenario; write result.nc (NetCDF), summary.json and time-history / phase-portrait PNGs (a
+    [coupled] scenario: every dof in result.nc and motions.png)."""
     from ..scenario import Scenario, ScenarioError
 
     try:

@@ -380,6 +380,32 @@ class CoupledModel:
         return replace(self, dofs=dofs, mass=self.mass[ix], added_mass=self.added_mass[ix],
                        stiffness=self.stiffness[ix], damping=self.damping[ix], excitation=exc)
 
+    def to_netcdf(self, path):
+        """Write the model to one NetCDF file (:mod:`shiproll.coupled.store`); returns the path.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from shiproll.coupled import CoupledModel
+        >>> m = CoupledModel(("sway", "roll"), mass=np.diag([1e3, 800.0]), added_mass=np.diag([400.0, 100.0]),
+        ...                  stiffness=np.diag([0.0, 4000.0]), displacement=1e3, friction_moment=2.0)
+        >>> back = CoupledModel.from_netcdf(m.to_netcdf("sway_roll.nc"))
+        >>> back.dofs, back.friction_moment, bool(np.array_equal(back.stiffness, m.stiffness))
+        (('sway', 'roll'), 2.0, True)
+        """
+        from .store import write
+
+        return write(self, path)
+
+    @classmethod
+    def from_netcdf(cls, path) -> "CoupledModel":
+        """A model written by :meth:`to_netcdf`."""
+        from .store import read
+
+        kw = read(path)
+        fits = kw.pop("memory_fits")
+        return cls(memory=None if fits is None else Memory(dofs=kw["dofs"], fits=fits), **kw)
+
     def without_memory(self) -> "CoupledModel":
         """The model with constant added mass ``A_inf`` and no radiation memory."""
         return replace(self, memory=None)

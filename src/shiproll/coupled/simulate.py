@@ -137,6 +137,61 @@ class CoupledResult:
         _cpl.rates(sys, lin, n, self.dofs.index("roll"), np.ascontiguousarray(self.t, float), states, out)
         return out[:, n:2 * n].T.copy()
 
+    @property
+    def capsize_time(self) -> float:
+        """Time of capsize [s] (NaN if it did not capsize)."""
+        return self.t_end if self.capsized else math.nan
+
+    @property
+    def stick_time(self) -> float:
+        """Total time roll rested (friction or barrier) [s]."""
+        return float(np.sum(self.sticks["end"] - self.sticks["start"])) if len(self.sticks) else 0.0
+
+    @property
+    def success(self) -> bool:
+        return self.status >= 0
+
+    def summary(self, forcing_period=None) -> dict:
+        """Key figures of the run as plain numbers, with the keys of :meth:`shiproll.SimulationResult.summary` for
+        roll and the largest excursion of every other dof (``max_abs_<dof>`` [m or rad]).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from shiproll.coupled import CoupledModel, simulate
+        >>> m = CoupledModel(("heave", "roll"), mass=np.diag([1e3, 800.0]), added_mass=np.diag([500.0, 100.0]),
+        ...                  stiffness=np.diag([2e4, 4000.0]), displacement=1e3)
+        >>> s = simulate(m, x0={"roll": 0.1, "heave": 0.02}, t_span=(0.0, 10.0)).summary()
+        >>> round(s["max_roll_angle_deg"], 3), s["max_abs_heave"], s["impacts"]
+        (5.73, 0.02, 0)
+        """
+        duration = float(self.t_end - self.t[0]) if self.t.size else 0.0
+        angles = np.concatenate([self.phi, self.impacts["angle"], self.sticks["angle"]])
+        out = {
+            "status": self.status, "message": self.message, "duration_s": duration,
+            "dofs": " ".join(self.dofs),
+            "max_roll_angle_rad": float(angles.max()), "min_roll_angle_rad": float(angles.min()),
+            "max_roll_angle_deg": math.degrees(angles.max()), "min_roll_angle_deg": math.degrees(angles.min()),
+            "max_roll_velocity_rad_s": float(np.abs(self.dphi).max()),
+            "impacts": int(len(self.impacts)),
+            "max_impact_speed_rad_s": float(-self.impacts["velocity_before"].min()) if len(self.impacts) else 0.0,
+            "stick_intervals": int(len(self.sticks)), "stick_time_s": self.stick_time,
+            "capsized": self.capsized, "capsize_time_s": None if not self.capsized else self.capsize_time,
+            "steps_accepted": int(self.counters[1]), "steps_rejected": int(self.counters[2]),
+            "rhs_evaluations": int(self.counters[0]),
+        }
+        for i, d in enumerate(self.dofs):
+            if d != "roll":
+                out[f"max_abs_{d}"] = float(np.abs(self.x[i]).max())
+        if forcing_period is not None and math.isfinite(forcing_period) and duration > 0:
+            out["forcing_period_s"] = float(forcing_period)
+            out["impacts_per_forcing_period"] = len(self.impacts) * forcing_period / duration
+        return out
+
+    def to_netcdf(self, path) -> None:
+        """Write :meth:`to_xarray` to a NetCDF-4 file (h5netcdf engine)."""
+        self.to_xarray().to_netcdf(path, engine="h5netcdf")
+
     def position(self, dof) -> np.ndarray:
         """The time history of one dof [m or rad]."""
         return self.x[self.dofs.index(dof)]
