@@ -47,6 +47,6 @@ def __getattr__(name):
 
     if name in ("io", "analysis", "identify", "resonance", "verification", "basins", "tank", "plotting",
                 "scenario", "ensemble", "status", "hull", "cli", "parametric", "seaway", "sgisc", "waves", "constants",
-                "tank_study"):
+                "tank_study", "coupled"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'shiproll' has no attribute {name!r}")
