@@ -32,6 +32,7 @@ from .. import status as st
 from .contact import CAPSIZE, FLY, IMPACT, NONE, REST, TAIL, bounce, rest_direction, start_action
 from .events import dense_coefficients, find_event
 from .physics import HASBAR, MF, PHIB, QA, STUCKDT, acceleration, free_force, next_breakpoint
+from .rk import grow, newton, quarter, shrink
 from .tableau import (
     A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65,
     B1, B3, B4, B5, B6, C2, C3, C4, C5, E1, E3, E4, E5, E6, E7, P,
@@ -189,19 +190,9 @@ def _refine(t, y, h, theta, comp, level, s, sys, lin, nd, r, k, kt, w, z, e):
     n = 1
     for _ in range(4):
         g = (y[idx] - level) + (z[idx] - y[idx]) if comp == 0 else z[idx]
-        dg = kt[6, idx]
-        if dg == 0.0 or not np.isfinite(dg):
+        th, more = newton(g, kt[6, idx], h, th, t)
+        if not more:
             break
-        dth = -g / (dg * h)
-        if abs(dth) > 0.05:
-            break
-        new = th + dth
-        if new <= 0.0:
-            break
-        if abs(dth * h) <= 4e-16 * (abs(t) + abs(h)):
-            th = new
-            break
-        th = new
         step(t, y, th * h, s, False, sys, lin, nd, r, kt, w, z, e)
         n += 1
     step(t, y, th * h, s, False, sys, lin, nd, r, kt, w, z, e)
@@ -414,15 +405,11 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
         err = 0.0
         code = 1
         if not finite:
-            h_new = 0.25 * hstep
-            code = st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0
-            hstep = h_new
+            code, hstep = quarter(hstep, t)
         else:
             err = error_norm(y, z, e, opt.rtol, opt.atol)
             if err > 1.0 and opt.fixed_step <= 0.0:
-                h_new = hstep * max(0.2, 0.9 * err ** -0.2)
-                code = st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0
-                hstep = h_new
+                code, hstep = shrink(err, hstep, 0.2, t)
         work += 1
         if code < 0:
             status = code
@@ -464,8 +451,7 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
                 row[0] = t
                 row[1:] = y
                 out, n_out = _push(out, n_out, row)
-            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
-            h = hstep * (min(factor, 1.0) if rejected else factor)
+            h = hstep * grow(err, 0.2, rejected)
             rejected = False
             if th_rel <= 1.0 or t >= t1:
                 kind = STICK_BARRIER if at_barrier else STICK_FRICTION
@@ -492,11 +478,8 @@ def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
                 row[0] = t
                 row[1:] = y
                 out, n_out = _push(out, n_out, row)
-            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -0.2)
-            if rejected:
-                factor = min(factor, 1.0)
+            h = hstep * grow(err, 0.2, rejected)
             rejected = False
-            h = hstep * factor
             continue
 
         th, n_ref = _refine(t, y, hstep, th_ev, ev_comp, ev_level, s, sys, lin, nd, r, k, kt, w, z, e)

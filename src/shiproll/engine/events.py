@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 
 from .contact import CAPSIZE, IMPACT, NONE, REST
-from .rk import increment, increment8, step, step8
+from .rk import increment, increment8, newton, step, step8
 from .tableau import P
 from .tableau8 import STAGES as STAGES8
 
@@ -225,19 +225,9 @@ def refine(form, t, y0, y1, h, theta, comp, level, br0, br1, sys, kk, phib, k, k
     n = 1
     for _ in range(4):
         g = ((y0 - level) + d0) if comp == 0 else z1 - level  # the angle's excursion in full precision
-        dg = k2[last, comp]
-        if dg == 0.0 or not np.isfinite(dg):
+        th, more = newton(g, k2[last, comp], h, th, t)
+        if not more:
             break
-        dth = -g / (dg * h)
-        if abs(dth) > 0.05:  # Newton far from the dense root: keep the dense estimate
-            break
-        new = th + dth
-        if new <= 0.0:
-            break
-        if abs(dth * h) <= 4e-16 * (abs(t) + abs(h)):
-            th = new
-            break
-        th = new
         z0, z1, d0 = _trial(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2, scheme)
         n += 1
     z0, z1, d0 = _trial(form, t, y0, y1, th * h, br0, br1, sys, kk, phib, k2, scheme)

@@ -29,7 +29,7 @@ from .. import status as st
 from .contact import CAPSIZE, FLY, IMPACT, NONE, REST, TAIL, bounce, rest_direction, scan_release, start_action
 from .events import dense_coefficients, find_event, refine, value
 from .physics import HASBAR, MF, PHIB, QA, free_force, rhs, to_physical
-from .rk import dense, dense8_coefficients, error_norm, error_norm8, initial_step, step, step8
+from .rk import dense, dense8_coefficients, error_norm, error_norm8, grow, initial_step, quarter, shrink, step, step8
 
 _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
@@ -341,18 +341,14 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
         err = 0.0
         if not (np.isfinite(z0) and np.isfinite(z1) and np.isfinite(e0) and np.isfinite(e1) and np.isfinite(g0)
                 and np.isfinite(g1)):
-            h_new = 0.25 * hstep
-            code = st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0
-            hstep = h_new
+            code, hstep = quarter(hstep, t)
         else:
             if scheme == 0:
                 err = error_norm(y0, y1, z0, z1, e0, e1, opt.rtol, opt.atol)
             else:
                 err = error_norm8(y0, y1, z0, z1, e0, e1, g0, g1, hstep, opt.rtol, opt.atol)
             if err > 1.0 and opt.fixed_step <= 0.0:
-                h_new = hstep * max(0.2, 0.9 * err ** -expo)
-                code = st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0
-                hstep = h_new
+                code, hstep = shrink(err, hstep, expo, t)
         work += 1
         if code < 0:
             status = code
@@ -399,11 +395,8 @@ def integrate(sys, form, kk, phi0, v0, t0, t1, t_eval, opt):
             if dense_all:
                 p, v = to_physical(form, y0, y1, br0, br1, kk, phib)
                 out, n_out = _push(out, n_out, t, p, v, 0.0)
-            factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -expo)
-            if rejected:
-                factor = min(factor, 1.0)
+            h = hstep * grow(err, expo, rejected)
             rejected = False
-            h = hstep * factor
             continue
 
         # an event at t + th_ev * hstep: refine with full steps, then act on it

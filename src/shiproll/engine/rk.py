@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .. import status as st
 from . import tableau8 as T8
 from .physics import rhs
 from .tableau import (
@@ -17,6 +18,50 @@ from .tableau import (
 
 _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+
+
+# --- step-size control, the same for every adaptive integrator of the package (the 1-dof engine, the coupled one)
+
+
+@njit(**_INNER)
+def shrink(err, hstep, expo, t):
+    """A rejected step (``err > 1``): ``(code, h_new)`` with code 0 (retry with ``h_new``) or ``STEP_UNDERFLOW``
+    when the step has fallen to round-off of ``t``."""
+    h_new = hstep * max(0.2, 0.9 * err ** -expo)
+    return (st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0), h_new
+
+
+@njit(**_INNER)
+def quarter(hstep, t):
+    """A step whose result is not finite: ``(code, h_new)``, a quarter of the step, or ``NONFINITE`` when that
+    falls to round-off of ``t`` (the motion diverged)."""
+    h_new = 0.25 * hstep
+    return (st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0), h_new
+
+
+@njit(**_INNER)
+def grow(err, expo, rejected):
+    """The factor of the next step after an accepted one: at most 10, at most 1 right after a rejection."""
+    factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -expo)
+    return min(factor, 1.0) if rejected else factor
+
+
+@njit(**_INNER)
+def newton(g, dg, h, th, t):
+    """One Newton correction of an event's step fraction ``th`` from the component's excursion ``g`` and its rate
+    ``dg``: ``(th, more)``; ``more`` False where the correction is done (converged to round-off of ``t``) or not to
+    be trusted (no rate, far from the dense output's root, before the step)."""
+    if dg == 0.0 or not np.isfinite(dg):
+        return th, False
+    dth = -g / (dg * h)
+    if abs(dth) > 0.05:  # Newton far from the dense root: keep the dense estimate
+        return th, False
+    new = th + dth
+    if new <= 0.0:
+        return th, False
+    if abs(dth * h) <= 4e-16 * (abs(t) + abs(h)):
+        return new, False
+    return new, True
 
 
 @njit(**_INNER)
