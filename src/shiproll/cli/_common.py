@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Annotated
 
 import numpy as np
 import typer
@@ -22,6 +23,27 @@ def _console() -> Console:
 
 
 console = _console()
+
+
+# options that several commands take with the same meaning and help: a parameter (or an options field) annotated
+# with one of these gets its default after ``=`` (none: required), e.g. ``kg: Kg`` or ``rho: Rho = 1025.0``
+
+#: the hull of ``hull`` and ``sgisc``: a mesh file or a table of stations
+HullSource = Annotated[Path, typer.Argument(help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations")]
+Kg = Annotated[float, typer.Option("--kg", help="height of G above the keel [m]")]
+Depth = Annotated[float, typer.Option("--depth", help="deck height above the keel [m] for a section table")]
+Units = Annotated[str, typer.Option("--units", help="length unit of a mesh file: m, cm, mm, ft, in (default: m); a "
+                                                    "section table is in metres")]
+Lpp = Annotated[float, typer.Option("--lpp", help="length between perpendiculars [m] (default: waterline length)")]
+Rho = Annotated[float, typer.Option("--rho", help="water density [kg/m^3]")]
+#: the columns of a roll record (``analyze``, ``identify ...``)
+TimeColumn = Annotated[str, typer.Option("--time-column", help="column holding the time [s]")]
+AngleColumn = Annotated[str, typer.Option("--angle-column", help="column holding the roll angle")]
+AngleUnits = Annotated[str, typer.Option("--angle-units", help="unit of the angle column: rad or deg")]
+NanPolicy = Annotated[str, typer.Option("--nan-policy", help="missing values: raise, drop or interpolate")]
+#: where a command writes its files, said in one of two ways
+OutputFolder = Annotated[Path, typer.Option("-o", "--output", help="output folder")]
+ResultsFolder = Annotated[Path, typer.Option("-o", "--output", help="folder for the results")]
 
 
 def fail(message: str) -> None:
@@ -171,10 +193,11 @@ def options_command(options_type):
     """Make ``body(options)`` a command whose parameters are the fields of the frozen dataclass ``options_type``.
 
     Each field is annotated ``Annotated[type, typer.Option(...)]`` (or ``typer.Argument``) with its default
-    after ``=``, or has a ``typer.Option(...)`` object as its default; typer reads them, in field order, as it
-    reads a function's parameters, and the command hands ``body`` one ``options_type`` holding the values
-    given. The command's help is ``body``'s docstring. A group of options that travels together so stays one
-    object from the command line to the functions that use it.
+    after ``=`` (none: the option is required; declare the dataclass ``kw_only`` to put a required field after
+    one with a default), or has a ``typer.Option(...)`` object as its default; typer reads them, in field
+    order, as it reads a function's parameters, and the command hands ``body`` one ``options_type`` holding
+    the values given. The command's help is ``body``'s docstring. A group of options that travels together so
+    stays one object from the command line to the functions that use it.
     """
     import dataclasses
     import functools
@@ -183,8 +206,8 @@ def options_command(options_type):
 
     hints = typing.get_type_hints(options_type, include_extras=True)
     signature = inspect.Signature([
-        inspect.Parameter(f.name, inspect.Parameter.POSITIONAL_OR_KEYWORD, default=f.default,
-                          annotation=hints[f.name])
+        inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, annotation=hints[f.name],
+                          default=inspect.Parameter.empty if f.default is dataclasses.MISSING else f.default)
         for f in dataclasses.fields(options_type)
     ])
 
