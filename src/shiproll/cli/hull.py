@@ -12,25 +12,24 @@ Registered on the main app by :func:`register`; self-contained.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 import typer
 from rich.table import Table
 
 from .._progress import status
-from ._common import console
+from ._common import Depth, HullSource, Kg, Lpp, OutputFolder, Rho, Units, console, options_command
 from ._common import fail as _fail
 
+if TYPE_CHECKING:
+    import xarray as xr
 
-# the options of every command that loads a hull (``hull``, ``sgisc``)
-SOURCE = typer.Argument(..., help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations")
-KG = typer.Option(..., "--kg", help="height of G above the keel [m]")
-DEPTH = typer.Option(None, "--depth", help="deck height above the keel [m] for a section table")
-UNITS = typer.Option(None, "--units", help="length unit of a mesh file: m, cm, mm, ft, in (default: m); a section "
-                     "table is in metres")
-LPP = typer.Option(None, "--lpp", help="length between perpendiculars [m] (default: waterline length)")
-RHO = typer.Option(1025.0, "--rho", help="water density [kg/m^3]")
+    from ..hull.hull import Hull
+    from ..hull.rollmodel import HullRollModel
+    from ..waves import HullMomentTable
 
 
 def load_hull(source: Path, *, units=None, depth=None, draught=None, lpp=None, n_girth=24):
@@ -64,108 +63,168 @@ def _plots(out: Path, result, bem, title):
         save_figure(plots.damping_components(result, title=title), out / "damping.png")
 
 
-def hull(
-    source: Path = SOURCE,
-    kg: float = KG,
-    kxx: float = typer.Option(..., "--kxx", help="dry roll radius of gyration [m]"),
-    speed: float = typer.Option(0.0, "--speed", help="forward speed [m/s]"),
-    bilge_keels: str = typer.Option(None, "--bilge-keels", help="BREADTH,LENGTH of each bilge keel [m], in the order of "
-                                    "sr.hull.BilgeKeels(breadth, length)"),
-    draught: float = typer.Option(None, "--draught", help="draught [m] (default: the table's, or give --displacement)"),
-    displacement: float = typer.Option(None, "--displacement", help="displacement mass [kg]"),
-    depth: float = DEPTH,
-    units: str = UNITS,
-    lpp: float = LPP,
-    n_girth: int = typer.Option(24, "--n-girth", help="panels per half-section below the waterline (section table)"),
-    rho: float = RHO,
-    damping: str = typer.Option("ikeda", "--damping", help="ikeda (components + BEM wave) or bem (wave only)"),
-    eddy: str = typer.Option("ikeda", "--eddy", help="eddy-making coefficient: ikeda (1978) or cylinder-fit (refit on "
-                             "Ikeda's 16 measured cylinders)"),
-    n_omega: int = typer.Option(12, "--n-omega", help="frequencies of the A44/B44/F4 plots, 0.4 to 2 omega_n"),
-    wave_amplitude: float = typer.Option(0.0, "--wave-amplitude", help="regular beam wave at omega_n in the scenario [m]; 0: a decay"),
-    wave_moment_band: str = typer.Option("0.2,5", "--wave-moment-band", help="LO,HI: frequencies of the scenario's F4 "
-                                         "table, in multiples of omega_n"),
-    wave_moment_n: int = typer.Option(40, "--wave-moment-n", help="frequencies of the scenario's F4 table"),
-    headings_deg: str = typer.Option("90", "--headings-deg", help="wave headings of the scenario's F4 table [deg], "
-                                     "comma-separated (90: beam seas from starboard)"),
-    raos: bool = typer.Option(False, "--raos", help="also the coupled sway-heave-roll RAOs (raos.nc; six dofs with "
-                              "--kyy and --kzz) at the plot frequencies and headings 0, 45, ..., 180 deg"),
-    kyy: float = typer.Option(None, "--kyy", help="dry pitch radius of gyration [m] (with --raos)"),
-    kzz: float = typer.Option(None, "--kzz", help="dry yaw radius of gyration [m] (with --raos)"),
-    refine: bool = typer.Option(None, "--refine/--no-refine", help="subdivide BEM panels coarser than the highest "
-                                "frequency and the draught need (default: a mesh file's panels yes, a section "
-                                "table's no); the counts are printed"),
-    output: Path = typer.Option(Path("shiproll-hull"), "-o", "--output", help="output folder"),
-):
-    """From a hull and its loading condition to the roll model: hydrostatics, GZ, A44/B44/F4, damping, scenario TOML."""
-    from ..hull.bem import radiation
-    from ..hull.rollmodel import roll_model
+@dataclass(frozen=True, kw_only=True)
+class HullOptions:
+    """The options of ``shiproll hull``, as given (headings in degrees, the wave-moment band in multiples of
+    omega_n)."""
 
-    bk = None
-    if eddy not in ("ikeda", "cylinder-fit"):
-        _fail(f"--eddy {eddy!r} is not known; use ikeda or cylinder-fit")
-    if damping == "bem" and eddy != "ikeda":
+    source: HullSource
+    kg: Kg
+    kxx: Annotated[float, typer.Option("--kxx", help="dry roll radius of gyration [m]")]
+    speed: Annotated[float, typer.Option("--speed", help="forward speed [m/s]")] = 0.0
+    bilge_keels: Annotated[str, typer.Option(
+        "--bilge-keels", help="BREADTH,LENGTH of each bilge keel [m], in the order of sr.hull.BilgeKeels(breadth, "
+                              "length)")] = None
+    draught: Annotated[float, typer.Option(
+        "--draught", help="draught [m] (default: the table's, or give --displacement)")] = None
+    displacement: Annotated[float, typer.Option("--displacement", help="displacement mass [kg]")] = None
+    depth: Depth = None
+    units: Units = None
+    lpp: Lpp = None
+    n_girth: Annotated[int, typer.Option(
+        "--n-girth", help="panels per half-section below the waterline (section table)")] = 24
+    rho: Rho = 1025.0
+    damping: Annotated[str, typer.Option(
+        "--damping", help="ikeda (components + BEM wave) or bem (wave only)")] = "ikeda"
+    eddy: Annotated[str, typer.Option(
+        "--eddy", help="eddy-making coefficient: ikeda (1978) or cylinder-fit (refit on Ikeda's 16 measured "
+                       "cylinders)")] = "ikeda"
+    n_omega: Annotated[int, typer.Option(
+        "--n-omega", help="frequencies of the A44/B44/F4 plots, 0.4 to 2 omega_n")] = 12
+    wave_amplitude: Annotated[float, typer.Option(
+        "--wave-amplitude", help="regular beam wave at omega_n in the scenario [m]; 0: a decay")] = 0.0
+    wave_moment_band: Annotated[str, typer.Option(
+        "--wave-moment-band", help="LO,HI: frequencies of the scenario's F4 table, in multiples of omega_n")] = "0.2,5"
+    wave_moment_n: Annotated[int, typer.Option(
+        "--wave-moment-n", help="frequencies of the scenario's F4 table")] = 40
+    headings_deg: Annotated[str, typer.Option(
+        "--headings-deg", help="wave headings of the scenario's F4 table [deg], comma-separated (90: beam seas from "
+                               "starboard)")] = "90"
+    raos: Annotated[bool, typer.Option(
+        "--raos", help="also the coupled sway-heave-roll RAOs (raos.nc; six dofs with --kyy and --kzz) at the plot "
+                       "frequencies and headings 0, 45, ..., 180 deg")] = False
+    kyy: Annotated[float, typer.Option("--kyy", help="dry pitch radius of gyration [m] (with --raos)")] = None
+    kzz: Annotated[float, typer.Option("--kzz", help="dry yaw radius of gyration [m] (with --raos)")] = None
+    refine: Annotated[bool, typer.Option(
+        "--refine/--no-refine", help="subdivide BEM panels coarser than the highest frequency and the draught need "
+                                     "(default: a mesh file's panels yes, a section table's no); the counts are "
+                                     "printed")] = None
+    output: OutputFolder = Path("shiproll-hull")
+
+
+@dataclass(frozen=True)
+class HullRun:
+    """What ``shiproll hull`` computed: the roll model, the BEM at the plot frequencies, the scenario's F4 table
+    and the coupled RAOs (None without ``--raos``)."""
+
+    hull: Hull
+    roll_model: HullRollModel
+    bem: xr.Dataset
+    wave_moment: HullMomentTable
+    motions: xr.Dataset | None = None
+
+
+@options_command(HullOptions)
+def hull(o: HullOptions):
+    """From a hull and its loading condition to the roll model: hydrostatics, GZ, A44/B44/F4, damping, scenario TOML."""
+    if o.eddy not in ("ikeda", "cylinder-fit"):
+        _fail(f"--eddy {o.eddy!r} is not known; use ikeda or cylinder-fit")
+    if o.damping == "bem" and o.eddy != "ikeda":
         _fail("--eddy belongs to Ikeda's method; use --damping ikeda or drop --eddy")
     try:
-        if bilge_keels:
-            parts = [float(x) for x in bilge_keels.split(",")]
-            if len(parts) != 2:
-                raise ValueError(f"--bilge-keels {bilge_keels!r} needs BREADTH,LENGTH in metres, e.g. 0.4,40")
-            if parts[0] >= parts[1]:
-                raise ValueError(f"--bilge-keels {bilge_keels}: a keel {parts[0]:g} m broad and {parts[1]:g} m long? "
-                                 f"the order is BREADTH,LENGTH (as sr.hull.BilgeKeels(breadth, length)): give "
-                                 f"{parts[1]:g},{parts[0]:g}")
-            bk = {"breadth": parts[0], "length": parts[1]}
-        h = load_hull(source, units=units, depth=depth, draught=draught, lpp=lpp, n_girth=n_girth)
-        if draught is None and displacement is None and h.draught is None:
-            raise ValueError("a mesh has no design draught: give --draught [m] or --displacement [kg]")
-        with status("building the roll model (BEM at the natural frequency) ...", console=console):
-            try:
-                r = roll_model(h, kg=kg, kxx=kxx, speed=speed, bilge_keels=bk, draught=draught,
-                               displacement=displacement, rho=rho, damping=damping, refine=refine,
-                               eddy_variant=eddy if damping == "ikeda" else None)
-            except ModuleNotFoundError as exc:
-                if "ikeda" in str(exc):
-                    raise ValueError("Ikeda's damping is not available in this installation; use --damping bem") from None
-                raise
-        omegas = np.linspace(0.4, 2.0, max(int(n_omega), 2)) * r.omega_n
-        bem = radiation(r.hull, omegas, kg=kg, draught=r.draught, rho=rho, refine=refine, progress=True)
-        table = _wave_moment_table(r, wave_moment_band, wave_moment_n, headings_deg)
-        motions = None
-        if raos:
-            from ..hull.seakeeping import BEAM_SEA_DOFS, DOFS
-            from ..hull.seakeeping import raos as coupled_raos
-
-            six = kyy is not None and kzz is not None
-            motions = coupled_raos(r.hull, omegas, kg=kg, kxx=kxx, kyy=kyy, kzz=kzz, draught=r.draught, rho=rho,
-                                   heading=np.radians([0.0, 45.0, 90.0, 135.0, 180.0]),
-                                   free=DOFS if six else BEAM_SEA_DOFS, bilge_keels=bk,
-                                   wave_amplitude=wave_amplitude if wave_amplitude > 0 else None,
-                                   damping="ikeda" if damping == "ikeda" else "none", refine=refine)
+        run = _compute(o, _bilge_keels(o.bilge_keels))
     except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
         _fail(str(exc))
+    _write(o, run)
+    _print_summary(o, run)
+
+
+def _bilge_keels(text):
+    """``--bilge-keels BREADTH,LENGTH`` as the roll model takes it (None without)."""
+    if not text:
+        return None
+    parts = [float(x) for x in text.split(",")]
+    if len(parts) != 2:
+        raise ValueError(f"--bilge-keels {text!r} needs BREADTH,LENGTH in metres, e.g. 0.4,40")
+    if parts[0] >= parts[1]:
+        raise ValueError(f"--bilge-keels {text}: a keel {parts[0]:g} m broad and {parts[1]:g} m long? the order is "
+                         f"BREADTH,LENGTH (as sr.hull.BilgeKeels(breadth, length)): give {parts[1]:g},{parts[0]:g}")
+    return {"breadth": parts[0], "length": parts[1]}
+
+
+def _compute(o: HullOptions, bk) -> HullRun:
+    """The hull loaded, its roll model, the BEM at the plot frequencies, the F4 table and the RAOs asked for."""
+    from ..hull.bem import radiation
+
+    h = load_hull(o.source, units=o.units, depth=o.depth, draught=o.draught, lpp=o.lpp, n_girth=o.n_girth)
+    if o.draught is None and o.displacement is None and h.draught is None:
+        raise ValueError("a mesh has no design draught: give --draught [m] or --displacement [kg]")
+    r = _roll_model(o, h, bk)
+    omegas = np.linspace(0.4, 2.0, max(int(o.n_omega), 2)) * r.omega_n
+    bem = radiation(r.hull, omegas, kg=o.kg, draught=r.draught, rho=o.rho, refine=o.refine, progress=True)
+    table = _wave_moment_table(r, o.wave_moment_band, o.wave_moment_n, o.headings_deg)
+    return HullRun(h, r, bem, table, _raos(o, r, omegas, bk) if o.raos else None)
+
+
+def _roll_model(o: HullOptions, h, bk):
+    """The roll model of the hull in its loading condition (BEM at the natural frequency)."""
+    from ..hull.rollmodel import roll_model
+
+    with status("building the roll model (BEM at the natural frequency) ...", console=console):
+        try:
+            return roll_model(h, kg=o.kg, kxx=o.kxx, speed=o.speed, bilge_keels=bk, draught=o.draught,
+                              displacement=o.displacement, rho=o.rho, damping=o.damping, refine=o.refine,
+                              eddy_variant=o.eddy if o.damping == "ikeda" else None)
+        except ModuleNotFoundError as exc:
+            if "ikeda" in str(exc):
+                raise ValueError("Ikeda's damping is not available in this installation; use --damping bem") from None
+            raise
+
+
+def _raos(o: HullOptions, r, omegas, bk):
+    """The coupled RAOs at ``omegas`` and headings 0, 45, ..., 180 deg (six dofs with --kyy and --kzz)."""
+    from ..hull.seakeeping import BEAM_SEA_DOFS, DOFS
+    from ..hull.seakeeping import raos as coupled_raos
+
+    six = o.kyy is not None and o.kzz is not None
+    return coupled_raos(r.hull, omegas, kg=o.kg, kxx=o.kxx, kyy=o.kyy, kzz=o.kzz, draught=r.draught, rho=o.rho,
+                        heading=np.radians([0.0, 45.0, 90.0, 135.0, 180.0]),
+                        free=DOFS if six else BEAM_SEA_DOFS, bilge_keels=bk,
+                        wave_amplitude=o.wave_amplitude if o.wave_amplitude > 0 else None,
+                        damping="ikeda" if o.damping == "ikeda" else "none", refine=o.refine)
+
+
+def _write(o: HullOptions, run: HullRun) -> None:
+    """The tables, the NetCDF files, the plots and the roll-model scenario into the output folder."""
+    from ..hull.bem import to_netcdf
+    from ..scenario import roll_model_scenario
+
+    output, r, name = o.output, run.roll_model, run.hull.name
     output.mkdir(parents=True, exist_ok=True)
-    hyd = r.hydrostatics
     with open(output / "hydrostatics.csv", "w") as f:
         f.write("quantity,value,units,long_name\n")
-        for k, v in hyd.data_vars.items():
+        for k, v in r.hydrostatics.data_vars.items():
             f.write(f"{k},{float(v):.10g},{v.attrs['units']},\"{v.attrs['long_name']}\"\n")
     gz = r.gz
     np.savetxt(output / "gz.csv", np.column_stack([np.degrees(gz.heel_angle.values), gz.gz.values]),
                delimiter=",", header="heel_angle_deg,gz_m", comments="", fmt="%.10g")
-    from ..hull.bem import to_netcdf
-
-    to_netcdf(bem, output / "radiation.nc")
-    _plots(output, r, bem, h.name)
-    if motions is not None:
-        to_netcdf(motions, output / "raos.nc")
-    from ..scenario import roll_model_scenario
-
-    text = roll_model_scenario(r, name=f"{h.name}: roll model", wave_moment=table, wave_amplitude=wave_amplitude)
+    to_netcdf(run.bem, output / "radiation.nc")
+    _plots(output, r, run.bem, name)
+    if run.motions is not None:
+        to_netcdf(run.motions, output / "raos.nc")
+    text = roll_model_scenario(r, name=f"{name}: roll model", wave_moment=run.wave_moment,
+                               wave_amplitude=o.wave_amplitude)
     (output / "roll_model.toml").write_text(text)
+
+
+def _print_summary(o: HullOptions, run: HullRun) -> None:
+    """The roll model's table, the RAOs' roll peak and where the files are."""
+    from rich.markup import escape
+
+    r, bem, motions, output = run.roll_model, run.bem, run.motions, o.output
     refined = f", refined from {bem.attrs['mesh_panels']}" if bem.attrs.get("refined") else ""
-    table = Table(title=f"{h.name}: roll model ({r.hull.n_panels} mesh panels, {bem.attrs['panels']} wetted in the "
-                        f"BEM{refined})")
+    table = Table(title=f"{run.hull.name}: roll model ({r.hull.n_panels} mesh panels, {bem.attrs['panels']} wetted "
+                        f"in the BEM{refined})")
     table.add_column("quantity")
     table.add_column("value", justify="right")
     rows = [("displacement [kg]", f"{r.displacement:.6g}"), ("draught [m]", f"{r.draught:.5g}"),
@@ -174,16 +233,15 @@ def hull(
             ("B44 wave [N m s]", f"{r.wave_damping:.5g}"), ("zeta", f"{r.model.zeta:.4g}"),
             ("quadratic_damping [1/rad]", f"{r.model.quadratic_damping:.4g}"),
             ("vanishing angle [deg]", f"{math.degrees(r.model.vanishing_angle):.1f}")]
-    from rich.markup import escape
-
     for label, value in rows:
         table.add_row(escape(label), value)
     console.print(table)
     if motions is not None:
         beam_sea = motions.sel(wave_heading=math.pi / 2, method="nearest")
         i = int(np.argmax(beam_sea.rao_amplitude.sel(dof="roll").values))
-        console.print(f"coupled RAOs ({', '.join(motions.attrs['free_dofs'].split())} free) in raos.nc; beam-sea roll peak "
-                      f"{float(beam_sea.rao_amplitude.sel(dof='roll')[i]):.4g} rad/m at {float(motions.omega[i]):.4g} rad/s")
+        console.print(f"coupled RAOs ({', '.join(motions.attrs['free_dofs'].split())} free) in raos.nc; beam-sea roll "
+                      f"peak {float(beam_sea.rao_amplitude.sel(dof='roll')[i]):.4g} rad/m at "
+                      f"{float(motions.omega[i]):.4g} rad/s")
     console.print(f"Results in [bold]{output}[/]; simulate with: shiproll simulate {output / 'roll_model.toml'}")
 
 

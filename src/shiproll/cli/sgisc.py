@@ -26,8 +26,8 @@ import typer
 from .._progress import status
 from ._common import console
 from ._common import fail as _fail
-from ._common import options_command
-from .hull import DEPTH, LPP, RHO, UNITS, load_hull
+from ._common import Depth, HullSource, Kg, Lpp, OutputFolder, Rho, Units, options_command
+from .hull import load_hull
 
 FILES = {"parametric roll, level 1": "parametric_level1.nc",
          "parametric roll, level 2 check 1": "parametric_level2_check1.nc",
@@ -64,9 +64,8 @@ def _words(message: str) -> str:
 class SgiscOptions:
     """The options of ``shiproll sgisc``, as given (angles in degrees where the name says ``_deg``)."""
 
-    source: Annotated[Path, typer.Argument(
-        help="closed hull mesh (STL, OBJ, GDF, ...) or CSV table of stations")] = None
-    kg: Annotated[float, typer.Option("--kg", help="height of G above the keel [m]")] = None
+    source: HullSource = None
+    kg: Kg = None
     standard: Annotated[Path, typer.Option(
         "--standard", help="TOML file of the criteria's constants and tables, each with its source (copy the "
                            "template of --standard-template and fill it)")] = None
@@ -101,9 +100,9 @@ class SgiscOptions:
         "--always-level2", help="run level 2 even where level 1 clears the ship")] = False
     # the hull
     draught: Annotated[float, typer.Option("--draught", help="draught [m] (default: the table's)")] = None
-    depth: float = DEPTH
-    units: str = UNITS
-    lpp: float = LPP
+    depth: Depth = None
+    units: Units = None
+    lpp: Lpp = None
     n_crests: Annotated[int, typer.Option("--n-crests", help="crest positions over the wave length of level 1")] = 16
     # dead ship, level 1
     wind_area: Annotated[float, typer.Option(
@@ -155,8 +154,8 @@ class SgiscOptions:
         "--roll-model", help="dead ship level 2: the roll-model scenario written by shiproll hull (roll_model.toml): "
                              "its damping and the hull's wave moment F4 are simulated, instead of --zeta and the "
                              "effective wave slope")] = None
-    rho: float = RHO
-    output: Annotated[Path, typer.Option("-o", "--output", help="output folder")] = Path("shiproll-sgisc")
+    rho: Rho = 1025.0
+    output: OutputFolder = Path("shiproll-sgisc")
 
     @property
     def parametric(self) -> bool:
