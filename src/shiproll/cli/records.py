@@ -8,106 +8,173 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from ._common import fail
+from ._common import AngleColumn, AngleUnits, TimeColumn, console, fail, load_angle_record, options_command, save_figure
+from ._common import agg as _agg
 from ._common import num as _num
 
-from ._common import console, load_angle_record, save_figure
-from ._common import agg as _agg
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from ..analysis.steady import SteadyState
 
 
-def analyze(
-    record: Path = typer.Argument(..., help="CSV record with a header line"),
-    angle_column: str = typer.Option("phi", "--angle-column", help="column holding the roll angle"),
-    angle_units: str = typer.Option("rad", "--angle-units", help="unit of the angle column: rad or deg"),
-    time_column: str = typer.Option("time", "--time-column", help="column holding the time [s]"),
-    barrier_deg: float = typer.Option(None, "--barrier-deg", help="barrier angle [deg]: detect and mark impacts"),
-    period: float = typer.Option(None, "--period", help="forcing period [s]: steady state and impacts per period"),
-    max_scale: int = typer.Option(None, "--max-scale",
-                                  help="largest wavelet scale (1..N); by default up to twice the dominant period"),
-    nan_policy: str = typer.Option("raise", "--nan-policy", help="raise, drop or interpolate missing values"),
-    resample: bool = typer.Option(False, "--resample", help="interpolate onto a uniform time grid"),
-    output: Path = typer.Option(Path("shiproll-analysis"), "-o", "--output", help="folder for report.json and PNGs"),
-):
+@dataclass(frozen=True, kw_only=True)
+class AnalyzeOptions:
+    """The options of ``shiproll analyze``, as given (the barrier in degrees)."""
+
+    record: Annotated[Path, typer.Argument(help="CSV record with a header line")]
+    angle_column: AngleColumn = "phi"
+    angle_units: AngleUnits = "rad"
+    time_column: TimeColumn = "time"
+    barrier_deg: Annotated[float, typer.Option(
+        "--barrier-deg", help="barrier angle [deg]: detect and mark impacts")] = None
+    period: Annotated[float, typer.Option(
+        "--period", help="forcing period [s]: steady state and impacts per period")] = None
+    max_scale: Annotated[int, typer.Option(
+        "--max-scale", help="largest wavelet scale (1..N); by default up to twice the dominant period")] = None
+    nan_policy: Annotated[str, typer.Option(
+        "--nan-policy", help="raise, drop or interpolate missing values")] = "raise"
+    resample: Annotated[bool, typer.Option("--resample", help="interpolate onto a uniform time grid")] = False
+    output: Annotated[Path, typer.Option(
+        "-o", "--output", help="folder for report.json and PNGs")] = Path("shiproll-analysis")
+
+    @property
+    def barrier_angle(self) -> float | None:
+        """The barrier angle [rad], None without a barrier."""
+        return math.radians(self.barrier_deg) if self.barrier_deg is not None else None
+
+
+@dataclass(frozen=True)
+class RecordAnalysis:
+    """A roll record and what ``shiproll analyze`` found in it (angles in rad)."""
+
+    t: np.ndarray
+    phi: np.ndarray
+    record: xr.Dataset
+    spectrum: xr.Dataset
+    scalogram: xr.Dataset
+    velocity_method: str
+    impacts: xr.Dataset | None
+    steady: SteadyState | None
+
+
+@options_command(AnalyzeOptions)
+def analyze(o: AnalyzeOptions):
     """Analyse a roll record: spectrum, scalogram, phase portrait, impacts; writes report.json and PNGs."""
-    from .. import analysis
-    from ..plotting import records as pr
-
-    t, phi, ds = load_angle_record(record, angle_column, angle_units, time_column, nan_policy, resample)
-    if max_scale is not None and max_scale < 1:
-        fail(f"--max-scale must be at least 1, got {max_scale}")
-    if period is not None and not period > 0:
-        fail(f"--period must be positive [s], got {period}")
+    t, phi, ds = load_angle_record(o.record, o.angle_column, o.angle_units, o.time_column, o.nan_policy, o.resample)
+    if o.max_scale is not None and o.max_scale < 1:
+        fail(f"--max-scale must be at least 1, got {o.max_scale}")
+    if o.period is not None and not o.period > 0:
+        fail(f"--period must be positive [s], got {o.period}")
     try:
-        spec = analysis.spectrum(t, phi, n_peaks=3)
-        scales = analysis.record_scales(t, phi) if max_scale is None else np.arange(1, max_scale + 1)
-        scal = analysis.scalogram(t, phi, scales=scales, method="fft")
-        speed_how = analysis.velocity(t, phi)[1]
-        table = None
-        if barrier_deg is not None:
-            table = analysis.detect_impacts(t, phi, math.radians(barrier_deg))
-        steady = analysis.steady_state(t, phi, period) if period is not None else None
+        a = _analyse(o, t, phi, ds)
     except ValueError as exc:
         fail(str(exc))
-    output.mkdir(parents=True, exist_ok=True)
+    o.output.mkdir(parents=True, exist_ok=True)
     _agg()
-    name = record.name
+    report = _report(o, a)
+    report["files"] += _figures(o, a)
+    if a.impacts is not None:
+        report["impacts"] = _impacts_report(o, a, report["files"])
+    if a.steady is not None:
+        st = a.steady
+        report["steady_state"] = {"steady": bool(st.steady), "start_time_s": _num(st.start_time),
+                                  "amplitude_rad": _num(st.amplitude), "mean_rad": _num(st.mean),
+                                  "message": st.message}
+    (o.output / "report.json").write_text(json.dumps(report, indent=2))
+    _print_analysis(report, o.output)
+
+
+def _analyse(o: AnalyzeOptions, t, phi, ds) -> RecordAnalysis:
+    """The spectrum, the scalogram, the velocity's method, the impacts and the steady state of the record."""
+    from .. import analysis
+
+    spec = analysis.spectrum(t, phi, n_peaks=3)
+    scales = analysis.record_scales(t, phi) if o.max_scale is None else np.arange(1, o.max_scale + 1)
+    scal = analysis.scalogram(t, phi, scales=scales, method="fft", units=ds.roll_angle.attrs.get("units", "rad"))
+    speed_how = analysis.velocity(t, phi)[1]
+    table = analysis.detect_impacts(t, phi, o.barrier_angle) if o.barrier_deg is not None else None
+    steady = analysis.steady_state(t, phi, o.period) if o.period is not None else None
+    return RecordAnalysis(t, phi, ds, spec, scal, speed_how, table, steady)
+
+
+def _report(o: AnalyzeOptions, a: RecordAnalysis) -> dict:
+    """The record's summary: samples, angles, spectral peaks, the scalogram's ridge (and what it misses)."""
+    t, phi, spec, scal = a.t, a.phi, a.spectrum, a.scalogram
     report = {
-        "source": str(record), "samples": int(t.size), "sampling_interval_s": float(ds.attrs["sampling_interval"]),
-        "duration_s": float(t[-1] - t[0]),
+        "source": str(o.record), "samples": int(t.size),
+        "sampling_interval_s": float(a.record.attrs["sampling_interval"]), "duration_s": float(t[-1] - t[0]),
         "roll_angle_rad": {"min": float(phi.min()), "max": float(phi.max()), "mean": float(phi.mean()),
                            "std": float(phi.std())},
-        "spectrum_peaks": [{"omega_rad_s": float(w), "freq_hz": float(w / (2 * math.pi)), "amplitude_rad": float(a),
+        "spectrum_peaks": [{"omega_rad_s": float(w), "freq_hz": float(w / (2 * math.pi)), "amplitude_rad": float(amp),
                             "prominence_rad": float(p)}
-                           for w, a, p in zip(spec.peak_omega.values, spec.peak_amplitude.values,
+                           for w, amp, p in zip(spec.peak_omega.values, spec.peak_amplitude.values,
                                               spec.peak_prominence.values)],
         "spectrum_noise_floor_rad": float(spec.attrs["noise_floor"]),
-        "phase_portrait_velocity": speed_how,
+        "phase_portrait_velocity": a.velocity_method,
         "scalogram": {"scales": [1, float(scal.scale[-1])], "n_scales": int(scal.sizes["scale"]), "wavelet": "morl",
                       "ridge_pseudo_period_s": float(scal.pseudo_period[int(scal.magnitude.mean("time").argmax("scale"))])},
         "files": [],
     }
-    if spec.sizes["peak"]:
-        main_period = 2 * math.pi / float(spec.peak_omega[0])
-        if main_period > float(scal.pseudo_period[-1]):
-            from ..analysis import period_to_scale
+    note = _scalogram_note(a)
+    if note is not None:
+        report["scalogram"]["note"] = note
+    return report
 
-            need = int(math.ceil(1.5 * float(period_to_scale(main_period, float(ds.attrs["sampling_interval"])))))
-            report["scalogram"]["note"] = (
-                f"the main spectral period {main_period:.3g} s lies beyond the largest pseudo-period "
-                f"{float(scal.pseudo_period[-1]):.3g} s of scales 1..{float(scal.scale[-1]):g}; pass --max-scale {need} "
-                "(or leave it out) to see it")
-    files = report["files"]
-    barrier = math.radians(barrier_deg) if barrier_deg is not None else None
-    files.append(save_figure(pr.time_history(t, phi, title=name, barrier_angle=barrier), output / "time_history.png"))
-    files.append(save_figure(pr.spectrum(spec, title=name), output / "spectrum.png"))
-    files.append(save_figure(pr.scalogram(scal, title=name), output / "scalogram.png"))
-    files.append(save_figure(pr.phase_portrait(t, phi, title=name, barrier_angle=barrier), output / "phase_portrait.png"))
-    if table is not None:
-        e = table.restitution.values
-        report["impacts"] = {
-            "barrier_angle_rad": barrier, "count": int(e.size), "rejected": int(table.attrs["n_rejected"]),
-            "restitution_mean": _num(e.mean()) if e.size else None,
-            "restitution_std": _num(e.std(ddof=1)) if e.size > 1 else None,
-        }
-        _write_impacts_csv(table, output / "impacts.csv")
-        files.append("impacts.csv")
-        files.append(save_figure(pr.impacts(t, phi, table, title=name), output / "impacts.png"))
-        if period is not None and e.size:
-            ipp = analysis.impacts_per_period(table.impact_time.values, period, t_start=t[0], t_end=t[-1])
-            report["impacts"]["impacts_per_period"] = float(ipp.impacts_per_period)
-    if steady is not None:
-        report["steady_state"] = {"steady": bool(steady.steady), "start_time_s": _num(steady.start_time),
-                                  "amplitude_rad": _num(steady.amplitude), "mean_rad": _num(steady.mean),
-                                  "message": steady.message}
-    (output / "report.json").write_text(json.dumps(report, indent=2))
-    _print_analysis(report, output)
+
+def _scalogram_note(a: RecordAnalysis) -> str | None:
+    """What to pass where the main spectral period lies beyond the scalogram's largest pseudo-period."""
+    from ..analysis import period_to_scale
+
+    spec, scal = a.spectrum, a.scalogram
+    if not spec.sizes["peak"]:
+        return None
+    main_period = 2 * math.pi / float(spec.peak_omega[0])
+    if not main_period > float(scal.pseudo_period[-1]):
+        return None
+    need = int(math.ceil(1.5 * float(period_to_scale(main_period, float(a.record.attrs["sampling_interval"])))))
+    return (f"the main spectral period {main_period:.3g} s lies beyond the largest pseudo-period "
+            f"{float(scal.pseudo_period[-1]):.3g} s of scales 1..{float(scal.scale[-1]):g}; pass --max-scale {need} "
+            "(or leave it out) to see it")
+
+
+def _figures(o: AnalyzeOptions, a: RecordAnalysis) -> list[str]:
+    """The time history, spectrum, scalogram and phase portrait as PNG files; their names."""
+    from ..plotting import records as pr
+
+    t, phi, name, out, barrier = a.t, a.phi, o.record.name, o.output, o.barrier_angle
+    return [save_figure(pr.time_history(t, phi, title=name, barrier_angle=barrier), out / "time_history.png"),
+            save_figure(pr.spectrum(a.spectrum, title=name), out / "spectrum.png"),
+            save_figure(pr.scalogram(a.scalogram, title=name), out / "scalogram.png"),
+            save_figure(pr.phase_portrait(t, phi, title=name, barrier_angle=barrier), out / "phase_portrait.png")]
+
+
+def _impacts_report(o: AnalyzeOptions, a: RecordAnalysis, files: list) -> dict:
+    """The impacts' summary; their table (impacts.csv) and figure written and added to ``files``."""
+    from .. import analysis
+    from ..plotting import records as pr
+
+    table = a.impacts
+    e = table.restitution.values
+    out = {"barrier_angle_rad": o.barrier_angle, "count": int(e.size), "rejected": int(table.attrs["n_rejected"]),
+           "restitution_mean": _num(e.mean()) if e.size else None,
+           "restitution_std": _num(e.std(ddof=1)) if e.size > 1 else None}
+    _write_impacts_csv(table, o.output / "impacts.csv")
+    files.append("impacts.csv")
+    files.append(save_figure(pr.impacts(a.t, a.phi, table, title=o.record.name), o.output / "impacts.png"))
+    if o.period is not None and e.size:
+        ipp = analysis.impacts_per_period(table.impact_time.values, o.period, t_start=a.t[0], t_end=a.t[-1])
+        out["impacts_per_period"] = float(ipp.impacts_per_period)
+    return out
 
 
 def _write_impacts_csv(table, path: Path) -> None:
