@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
@@ -164,9 +165,34 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
     record = flag("record", record)
     if forcing not in ("table", "harmonics"):
         raise ValueError(f"forcing must be 'table' (tabulated at the RK4 stage times) or 'harmonics', got {forcing!r}")
-    model = case.model
-    hi_cap, lo_cap = capsize_limits(model, capsize_angle)
+    hi_cap, lo_cap = capsize_limits(case.model, capsize_angle)
     ang = _angles(angles, min(hi_cap, -lo_cap))
+    clock = _clock(case, T, sample_dt, warmup, steps_per_sample)
+    ncomp = None if n_components is None else count("n_components", n_components)
+    used = case.components_used(ncomp)
+    batches = [_reduce(ds, clock.i0, clock.dt, T, ang, clock.ns, record)
+               for ds in _batches(case, clock, n, batch, seed, ncomp, forcing, capsize_angle, max_work)]
+    cat = {k: np.concatenate([r[k] for r in batches]) for k in batches[0]}
+    data, coords = _variables(cat, n, ang, clock, record)
+    meta = _attributes(case, clock, seed, used, forcing, (hi_cap, lo_cap))
+    return xr.Dataset(data, coords=coords, attrs=meta)
+
+
+@dataclass(frozen=True)
+class _Clock:
+    """The time grid of a run: sampling interval ``dt`` [s], ``i0`` samples of warm-up, ``ns`` samples in all
+    (warm-up and exposure), ``steps`` RK4 steps per sample, the ``exposure`` [s]."""
+
+    dt: float
+    i0: int
+    ns: int
+    steps: int
+    exposure: float
+
+
+def _clock(case: DeadShip, exposure: float, sample_dt, warmup, steps_per_sample) -> _Clock:
+    """The sampling of a run: a tenth of the shortest period present by default, 20 natural periods of warm-up."""
+    model = case.model
     tn = 2.0 * math.pi / model.omega_n
     w_hi = max(model.omega_n, case.sea.band[1], 2.0 if case.wind is not None and case.wind.gusts else 0.0)
     dt = (2.0 * math.pi / w_hi) / 10.0 if sample_dt is None else finite_float("sample_dt", sample_dt)
@@ -174,24 +200,28 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
         raise ValueError(f"sample_dt={dt} s is not positive; pass a sampling interval in s")
     wu = 20.0 * tn if warmup is None else nonnegative_float("warmup", warmup)
     i0 = int(round(wu / dt))
-    ns = i0 + int(math.ceil(T / dt))
+    ns = i0 + int(math.ceil(exposure / dt))
     steps = count("steps_per_sample", steps_per_sample, minimum=4)
-    ncomp = None if n_components is None else count("n_components", n_components)
-    used = case.components_used(ncomp)
-    seeds = case.seeds(seed, n)
-    batches = []
+    return _Clock(dt, i0, ns, steps, exposure)
 
-    def one(k):
-        xi = case.excitation(seed=seed, realisation=k, n_components=ncomp, _seeds=seeds)
-        if forcing == "table":
-            xi = harmonic_table(xi.harmonics(model), 0.0, ns * dt, dt / steps)
-        return (model, xi, None)
 
+def _batches(case: DeadShip, clock: _Clock, n: int, batch: int, seed, ncomp, forcing: str, capsize_angle, max_work):
+    """The sampled runs of realisations ``0 .. n-1``, ``batch`` at a time (one Dataset of
+    :func:`shiproll.ensemble.run_systems` per batch, in order)."""
     # the next batch's moments are built while the compiled kernel (which releases the GIL) runs this one,
     # on as many threads as numba's (numpy releases the GIL in the tables' products)
     from concurrent.futures import ThreadPoolExecutor
 
     import numba
+
+    model, dt, ns = case.model, clock.dt, clock.ns
+    seeds = case.seeds(seed, n)
+
+    def one(k):
+        xi = case.excitation(seed=seed, realisation=k, n_components=ncomp, _seeds=seeds)
+        if forcing == "table":
+            xi = harmonic_table(xi.harmonics(model), 0.0, ns * dt, dt / clock.steps)
+        return (model, xi, None)
 
     builders = ThreadPoolExecutor(max(1, numba.get_num_threads()), thread_name_prefix="shiproll-seaway-build")
 
@@ -205,10 +235,12 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
             items = nxt.result()
             if b + 1 < len(starts):
                 nxt = pool.submit(build, starts[b + 1])
-            ds = run_systems(items, y0=np.zeros((len(items), 2)), system=np.arange(len(items)), periods=ns,
-                             period=dt, steps_per_period=steps, capsize_angle=capsize_angle, max_work=max_work)
-            batches.append(_reduce(ds, i0, dt, T, ang, ns, record))
-    cat = {k: np.concatenate([r[k] for r in batches]) for k in batches[0]}
+            yield run_systems(items, y0=np.zeros((len(items), 2)), system=np.arange(len(items)), periods=ns,
+                              period=dt, steps_per_period=clock.steps, capsize_angle=capsize_angle, max_work=max_work)
+
+
+def _variables(cat: dict, n: int, ang, clock: _Clock, record: bool):
+    """``(data_vars, coords)`` of the run's Dataset from the batches' reductions joined."""
     data = {
         "capsized": ("realisation", cat["cap"].astype(np.int8), attrs("capsized")),
         "capsize_time": ("realisation", cat["capt"], attrs("capsize_time_exposure")),
@@ -223,15 +255,23 @@ def run(case: DeadShip, *, exposure, realisations, seed=0, angles=None, warmup=N
               "angle": ("angle", ang, attrs("exceedance_angle"))}
     if record:
         data["roll_angle"] = (("realisation", "time"), cat["rec"], attrs("roll_angle"))
-        coords["time"] = ("time", dt * np.arange(ns - i0), attrs("time"))
+        coords["time"] = ("time", clock.dt * np.arange(clock.ns - clock.i0), attrs("time"))
+    return data, coords
+
+
+def _attributes(case: DeadShip, clock: _Clock, seed, used: dict, forcing: str, caps) -> dict:
+    """The run's attributes: its clock, the components used, the sea, the wind and the capsize angles
+    ``caps = (starboard, port)``."""
     sea, wind = case.sea, case.wind
-    meta = {"exposure": T, "warmup": i0 * dt, "sample_dt": dt, "steps_per_sample": steps, "seed": int(seed),
+    return {"exposure": clock.exposure, "warmup": clock.i0 * clock.dt, "sample_dt": clock.dt,
+            "steps_per_sample": clock.steps, "seed": int(seed),
             "n_components": used["wave"], "effective_wave_components": used["wave_effective"],
-            "gust_components": used["gust"], "effective_gust_components": used["gust_effective"], "hs": sea.hs, "tp": sea.tp, "tz": sea.tz, "spectrum": sea.spectrum,
+            "gust_components": used["gust"], "effective_gust_components": used["gust_effective"],
+            "hs": sea.hs, "tp": sea.tp, "tz": sea.tz, "spectrum": sea.spectrum,
             "gamma": sea.gamma, "alpha0": case.alpha0, "roll_moment": case.wave_moment().name,
-            "capsize_angle_starboard": hi_cap, "capsize_angle_port": lo_cap,
-            "wind_speed": wind.speed if wind else 0.0, "wind_gusts": "Davenport (1961)" if wind and wind.gusts else "none",
+            "capsize_angle_starboard": caps[0], "capsize_angle_port": caps[1],
+            "wind_speed": wind.speed if wind else 0.0,
+            "wind_gusts": "Davenport (1961)" if wind and wind.gusts else "none",
             "method": "ensemble lockstep RK4, one system per realisation", "forcing": forcing,
             "note": "times from the start of the exposure, after the warm-up from rest; realisations that capsize "
                     "during the warm-up are flagged and left out of the statistics"}
-    return xr.Dataset(data, coords=coords, attrs=meta)
