@@ -11,9 +11,10 @@ For developers
 One module a capability, each with its commands and a ``register(app)``: :mod:`.run` (simulate, demo, tank),
 :mod:`.records`, :mod:`.identify`, :mod:`.resonance`, :mod:`.global_dynamics` (basins, erosion),
 :mod:`.hull`, :mod:`.seaway`, :mod:`.sgisc`, :mod:`.tank_study`. What they share (the console, one-sentence
-errors, ranges, the hull loader's options, saving figures) is in :mod:`._common`; plots are drawn by
-:mod:`shiproll.plotting`, scenario files written by :mod:`shiproll.scenario`. Nothing below imports the command
-line.
+errors, ranges, saving figures, the options several commands take as ``Annotated`` types, and
+``options_command``, which makes a command of a frozen dataclass of options) is in :mod:`._common`; plots are
+drawn by :mod:`shiproll.plotting`, scenario files written by :mod:`shiproll.scenario`. Nothing below imports the
+command line.
 """
 
 from __future__ import annotations

@@ -41,6 +41,16 @@ TimeColumn = Annotated[str, typer.Option("--time-column", help="column holding t
 AngleColumn = Annotated[str, typer.Option("--angle-column", help="column holding the roll angle")]
 AngleUnits = Annotated[str, typer.Option("--angle-units", help="unit of the angle column: rad or deg")]
 NanPolicy = Annotated[str, typer.Option("--nan-policy", help="missing values: raise, drop or interpolate")]
+#: the scenario of the global-dynamics commands (``basins``, ``erosion``, ``bifurcation``)
+ScenarioFile = Annotated[Path, typer.Argument(help="scenario TOML file")]
+#: the initial conditions of a basin map (``basins``, ``erosion``)
+PhiDeg = Annotated[str, typer.Option("--phi-deg", help="initial roll angles start:stop [deg]")]
+Dphi = Annotated[str, typer.Option("--dphi", help="initial roll velocities start:stop [rad/s] (default -3:3)")]
+DphiDeg = Annotated[str, typer.Option("--dphi-deg", help="initial roll velocities start:stop [deg/s], instead of "
+                                                         "--dphi")]
+Tile = Annotated[int, typer.Option("--tile", help="tile side in cells")]
+#: the steady cycles a response is measured on (``sweep``, ``herm``)
+Cycles = Annotated[int, typer.Option("--cycles", help="last forcing cycles analysed")]
 #: where a command writes its files, said in one of two ways
 OutputFolder = Annotated[Path, typer.Option("-o", "--output", help="output folder")]
 ResultsFolder = Annotated[Path, typer.Option("-o", "--output", help="folder for the results")]

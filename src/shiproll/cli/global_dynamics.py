@@ -16,7 +16,7 @@ from pathlib import Path
 import typer
 
 from .._progress import status
-from ._common import RANGE_HELP, agg, console, parse_range, save_figure
+from ._common import RANGE_HELP, Dphi, DphiDeg, PhiDeg, ScenarioFile, Tile, agg, console, parse_range, save_figure
 from ._common import fail as _fail
 
 
@@ -100,15 +100,14 @@ def velocity_range(dphi, dphi_deg):
 
 
 def basins(
-    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    scenario: ScenarioFile,
     grid: str = typer.Option("200x200", "--grid", help="cells: angles x velocities, e.g. 400x400"),
-    phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles start:stop [deg]"),
-    dphi: str = typer.Option(None, "--dphi", help="initial roll velocities start:stop [rad/s] (default -3:3)"),
-    dphi_deg: str = typer.Option(None, "--dphi-deg", help="initial roll velocities start:stop [deg/s], instead of "
-                                 "--dphi"),
+    phi_deg: PhiDeg = "-40:40",
+    dphi: Dphi = None,
+    dphi_deg: DphiDeg = None,
     periods: int = typer.Option(100, "--periods", help="forcing periods each cell may take to settle"),
     phase_deg: float = typer.Option(0.0, "--phase-deg", help="forcing phase of the section [deg]"),
-    tile: int = typer.Option(64, "--tile", help="tile side in cells"),
+    tile: Tile = 64,
     scheduler: str = typer.Option(None, "--scheduler", help="dask.distributed scheduler ADDRESS (default: local, all cores)"),
     output: Path = typer.Option(Path("basins.zarr"), "-o", "--output", help="Zarr store (resumes a killed run)"),
     overwrite: bool = typer.Option(False, "--overwrite", help="start again in a store that holds other settings"),
@@ -152,15 +151,14 @@ def basins(
 
 
 def erosion(
-    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    scenario: ScenarioFile,
     amplitude_scale: str = typer.Option("0.2:2:10", "--amplitude-scale", help=f"factors on the excitation: {RANGE_HELP}"),
     grid: str = typer.Option("100x100", "--grid", help="cells per basin map: angles x velocities"),
-    phi_deg: str = typer.Option("-40:40", "--phi-deg", help="initial roll angles start:stop [deg]"),
-    dphi: str = typer.Option(None, "--dphi", help="initial roll velocities start:stop [rad/s] (default -3:3)"),
-    dphi_deg: str = typer.Option(None, "--dphi-deg", help="initial roll velocities start:stop [deg/s], instead of "
-                                 "--dphi"),
+    phi_deg: PhiDeg = "-40:40",
+    dphi: Dphi = None,
+    dphi_deg: DphiDeg = None,
     periods: int = typer.Option(60, "--periods", help="forcing periods per cell"),
-    tile: int = typer.Option(64, "--tile", help="tile side in cells"),
+    tile: Tile = 64,
     scheduler: str = typer.Option(None, "--scheduler", help="dask.distributed scheduler ADDRESS"),
     output: Path = typer.Option(Path("erosion"), "-o", "--output", help="folder for erosion.nc, erosion.png, stores"),
     verify: bool = typer.Option(False, "--verify", help="only check the stores in -o against their digests (exit 1 if "
@@ -200,7 +198,7 @@ def erosion(
 
 
 def bifurcation(
-    scenario: Path = typer.Argument(..., help="scenario TOML file"),
+    scenario: ScenarioFile,
     parameter: str = typer.Option(..., "--parameter", help="amplitude | omega | barrier | restitution"),
     value_range: str = typer.Option(None, "--range", help=f"values (factor, rad/s, rad or 1 by parameter): {RANGE_HELP}"),
     range_deg: str = typer.Option(None, "--range-deg", help=f"barrier angles in degrees (for --parameter barrier): {RANGE_HELP}"),

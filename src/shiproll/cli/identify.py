@@ -13,18 +13,13 @@ from rich.markup import escape
 from rich.table import Table
 
 from ._common import agg as _agg
-from ._common import cli_words, console, fail, load_angle_record, save_figure
+from ._common import (AngleColumn, AngleUnits, NanPolicy, ResultsFolder, TimeColumn, cli_words, console, fail,
+                      load_angle_record, save_figure)
 from ..identify import scenario_out as so
 
 identify_app = typer.Typer(help="Identify the model from measured records: free decay, waves, restitution, forced roll; "
                            "angles in rad unless an option ends in -deg.",
                            no_args_is_help=True)
-
-_ANGLE = typer.Option("phi", "--angle-column", help="column holding the roll angle")
-_UNITS = typer.Option("rad", "--angle-units", help="unit of the angle column: rad or deg")
-_TIME = typer.Option("time", "--time-column", help="column holding the time [s]")
-_NAN = typer.Option("raise", "--nan-policy", help="missing values: raise, drop or interpolate")
-
 
 def _split(text: str) -> tuple:
     return tuple(p.strip() for p in text.split(",") if p.strip())
@@ -85,7 +80,8 @@ def _write(out: Path, name: str, data: dict, comment: str) -> str:
 @identify_app.command("decay")
 def decay(
     record: Path = typer.Argument(..., help="CSV record of a free-decay test"),
-    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME, nan_policy: str = _NAN,
+    angle_column: AngleColumn = "phi", angle_units: AngleUnits = "rad", time_column: TimeColumn = "time",
+    nan_policy: NanPolicy = "raise",
     parts: str = typer.Option("linear,quadratic", "--parts", help="damping parts: linear, quadratic, cubic, coulomb"),
     restoring: str = typer.Option("linear", "--restoring", help="linear, or cubic to fit restoring_3 too"),
     release: float = typer.Option(None, "--release", help="release time [s]; found from the record by default"),
@@ -93,7 +89,7 @@ def decay(
     refine: bool = typer.Option(True, "--refine/--no-refine", help="fit the simulated decay to the record"),
     at_deg: float = typer.Option(None, "--at-deg", help="also the equivalent damping ratio at this roll amplitude "
                                  "[deg], fitted on the half cycles within a factor 1.41 of it"),
-    output: Path = typer.Option(Path("shiproll-decay"), "-o", "--output", help="folder for the results"),
+    output: ResultsFolder = Path("shiproll-decay"),
 ):
     """Free decay: natural frequency and damping with errors; overlay plot and a scenario that reproduces it."""
     from ..identify import damping_at, roll_decay
@@ -138,12 +134,12 @@ def waves(
     gauge: Path = typer.Argument(..., help="CSV record of a wave gauge"),
     column: str = typer.Option("eta", "--column", help="column holding the wave elevation"),
     units: str = typer.Option("m", "--units", help="unit of that column: m, cm or mm"),
-    time_column: str = _TIME,
+    time_column: TimeColumn = "time",
     n: int = typer.Option(2, "--n", help="number of wave components"),
     alpha0: float = typer.Option(1.0, "--alpha0", help="effective wave-slope coefficient of the scenario"),
     omega_n: float = typer.Option(None, "--omega-n", help="natural frequency [rad/s] of a bare model for the scenario"),
     base: Path = typer.Option(None, "--scenario", help="scenario whose model and run the waves are put into"),
-    output: Path = typer.Option(Path("shiproll-waves"), "-o", "--output", help="folder for the results"),
+    output: ResultsFolder = Path("shiproll-waves"),
 ):
     """Wave components of a gauge record; writes the scenario (with --scenario or --omega-n) or waves.toml."""
     from ..io import read_record
@@ -207,11 +203,11 @@ def _impacts_from(path: Path, barrier_deg, angle_column, angle_units, time_colum
 def restitution(
     source: Path = typer.Argument(..., help="impacts CSV (velocity_before, restitution) or a roll record"),
     barrier_deg: float = typer.Option(None, "--barrier-deg", help="barrier angle [deg] to detect impacts in a record"),
-    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME,
+    angle_column: AngleColumn = "phi", angle_units: AngleUnits = "rad", time_column: TimeColumn = "time",
     terms: str = typer.Option("z1,z2", "--terms", help="coefficients of e = exp(z1|v| + z2 v^2) to fit"),
     scatter: bool = typer.Option(False, "--random/--no-random", help="write the random law with the measured scatter"),
     base: Path = typer.Option(None, "--scenario", help="scenario whose barrier gets the fitted law"),
-    output: Path = typer.Option(Path("shiproll-restitution"), "-o", "--output", help="folder for the results"),
+    output: ResultsFolder = Path("shiproll-restitution"),
 ):
     """Restitution law from impacts; writes the scenario (with --scenario) or barrier.toml."""
     from ..identify import restitution as fit_restitution
@@ -257,8 +253,9 @@ def forced(
     wave_units: str = typer.Option("m", "--wave-units", help="unit of that column"),
     n: int = typer.Option(2, "--n", help="number of wave components in the gauge"),
     params: str = typer.Option("quadratic_damping,coulomb", "--params", help="coefficients to fit"),
-    angle_column: str = _ANGLE, angle_units: str = _UNITS, time_column: str = _TIME, nan_policy: str = _NAN,
-    output: Path = typer.Option(Path("shiproll-forced"), "-o", "--output", help="folder for the results"),
+    angle_column: AngleColumn = "phi", angle_units: AngleUnits = "rad", time_column: TimeColumn = "time",
+    nan_policy: NanPolicy = "raise",
+    output: ResultsFolder = Path("shiproll-forced"),
 ):
     """Forced roll: chosen coefficients fitted to the record under the identified waves; writes the scenario."""
     from ..io import read_record

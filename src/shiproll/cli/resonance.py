@@ -18,7 +18,7 @@ import typer
 from rich.table import Table
 
 from .._progress import status
-from ._common import RANGE_HELP, console, parse_range
+from ._common import RANGE_HELP, Cycles, console, parse_range
 from ._common import fail as _fail
 from ._common import num as _num
 
@@ -51,7 +51,7 @@ def sweep(
                                                "instead of --moment; repeat for several"),
     inertia: float = typer.Option(None, "--inertia", help="total roll inertia [kg m^2]: moments in N m"),
     direction: str = typer.Option("both", "--direction", help="up, down or both"),
-    cycles: int = typer.Option(4, "--cycles", help="last forcing cycles analysed"),
+    cycles: Cycles = 4,
     max_cycles: int = typer.Option(400, "--max-cycles", help="cap on the cycles run at one frequency"),
     trace_omega: list[float] = typer.Option([], "--trace-omega", help="frequency [rad/s] whose time traces are "
                                             "plotted; repeat for several"),
@@ -131,7 +131,7 @@ def herm(
     restoring: str = typer.Option(None, "--restoring", help="restoring moment column [N m] (for the inertia)"),
     stiffness: float = typer.Option(None, "--stiffness", help="linear restoring C [N m/rad] (for the inertia)"),
     omega: float = typer.Option(None, "--omega", help="forcing frequency [rad/s]; default from the moment"),
-    cycles: int = typer.Option(4, "--cycles", help="last forcing cycles analysed"),
+    cycles: Cycles = 4,
     output: Path = typer.Option(None, "-o", "--output", help="JSON file (default RECORD.herm.json)"),
 ):
     """HERM quantities of a CFD or tank record: print a table and write JSON."""

@@ -14,12 +14,12 @@ from pathlib import Path
 
 import typer
 
-from ._common import COMPILE_NOTE, agg, console, engine_cached, save_figure
+from ._common import COMPILE_NOTE, OutputFolder, agg, console, engine_cached, save_figure
 from ._common import fail as _fail
 
 
 def tank_study(
-    output: Path = typer.Option(Path("shiproll-tank-study"), "-o", "--output", help="output folder"),
+    output: OutputFolder = Path("shiproll-tank-study"),
     speed: list[float] = typer.Option(None, "--speed", help="motor speed [rad/s], 2.4 or 2.8 (repeat for both; "
                                       "default both)"),
     family: list[str] = typer.Option(None, "--family", help="excitation family: single, sloshing or calibrated "
