@@ -241,3 +241,22 @@ def test_identify_decay_at_an_amplitude(tmp_path):
                          ("30", "ask for an amplitude inside the record")):
         result = runner.invoke(app, ["identify", "decay", str(rec), "--at-deg", bad, "-o", str(out)])
         assert result.exit_code == 2 and message in text(result) and "Traceback" not in result.output
+
+
+def test_analyze_scalogram_says_the_records_unit(tank_files, tmp_path, monkeypatch):
+    """The scalogram of a record read in degrees is in rad, and its colour bar says so."""
+    import shiproll.plotting.records as pr
+
+    drawn = {}
+    original = pr.scalogram
+
+    def spy(ds, **kwargs):
+        fig = original(ds, **kwargs)
+        drawn["labels"] = [ax.get_ylabel() for ax in fig.axes]
+        return fig
+
+    monkeypatch.setattr(pr, "scalogram", spy)
+    result = runner.invoke(app, ["analyze", str(tank_files["barrier"]), "--angle-units", "deg",
+                                 "-o", str(tmp_path / "o")])
+    assert result.exit_code == 0, result.output
+    assert "|wavelet coefficient| [rad]" in drawn["labels"]

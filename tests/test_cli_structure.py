@@ -50,3 +50,40 @@ def test_ranges_read_start_stop_count_or_step(text, expected):
 def test_bad_ranges_get_one_sentence(text, message):
     with pytest.raises(ValueError, match=message.replace("(", r"\(")):
         parse_range("--x", text)
+
+
+def test_an_options_dataclass_is_one_command_with_required_and_shared_options(tmp_path):
+    """options_command: the fields of a kw_only frozen dataclass are the command's options (a field without a
+    default is required, wherever it stands); a shared Annotated type keeps its flag and help; the body gets one
+    object of the values given."""
+    import dataclasses
+    from pathlib import Path
+    from typing import Annotated
+
+    import typer
+    from typer.testing import CliRunner
+
+    from shiproll.cli._common import OutputFolder, options_command
+
+    @dataclasses.dataclass(frozen=True, kw_only=True)
+    class Opts:
+        level: Annotated[float, typer.Option("--level", help="a level [m]")] = 0.5
+        count: Annotated[int, typer.Option("--count", help="how many")]
+        output: OutputFolder = Path("out")
+
+    seen = []
+
+    @options_command(Opts)
+    def body(o: Opts):
+        """Say what was given."""
+        seen.append(o)
+
+    one = typer.Typer()
+    one.command()(body)
+    res = CliRunner().invoke(one, ["--level", "2"])
+    assert res.exit_code == 2 and "Missing option '--count'" in res.output and not seen
+    res = CliRunner().invoke(one, ["--count", "3", "-o", str(tmp_path)])
+    assert res.exit_code == 0, res.output
+    assert seen == [Opts(level=0.5, count=3, output=tmp_path)]
+    helptext = " ".join(CliRunner().invoke(one, ["--help"], terminal_width=200).output.split())
+    assert "Say what was given." in helptext and "output folder" in helptext and "--count" in helptext
