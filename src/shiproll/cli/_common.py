@@ -1,5 +1,6 @@
 """Pieces every command-line module shares: the console, one-sentence errors, numbers for JSON, figures,
-record loading and the one syntax of ranges."""
+record loading, the one syntax of ranges, the options several commands take (``Annotated`` types, one help
+text each) and :func:`options_command` (a command whose options are one frozen dataclass)."""
 
 from __future__ import annotations
 
