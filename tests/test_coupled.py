@@ -431,3 +431,30 @@ capsize_angle_deg = 80
                                        '[simulation]\nt_end = 1.0\n')
     bad = CliRunner().invoke(app, ["simulate", str(tmp_path / "bad.toml"), "-o", str(out)])
     assert bad.exit_code != 0 and "give exactly one of [model] (roll alone) and [coupled]" in bad.output
+
+
+@pytest.mark.slow
+def test_shiproll_hull_writes_the_coupled_model_and_its_scenario(tmp_path, monkeypatch):
+    """``shiproll hull --coupled``: the model file and a [coupled] scenario that shiproll simulate runs."""
+    import meshio
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+    from shiproll.hull.generators import box_mesh
+    from shiproll.hull.mesh import triangulate
+
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    monkeypatch.setenv("SHIPROLL_CACHE", str(tmp_path / "cache"))
+    v, f = box_mesh(10.0, 4.0, 3.0, (8, 4, 3))
+    mesh = tmp_path / "box.stl"
+    meshio.write_points_cells(str(mesh), v, [("triangle", triangulate(f, v))], binary=True)
+    out = tmp_path / "hull"
+    res = CliRunner().invoke(app, ["hull", str(mesh), "--draught", "1.0", "--kg", "1.0", "--kxx", "1.6", "--coupled",
+                                   "--no-refine", "--wave-amplitude", "0.02", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert "memory states" in res.output and (out / "coupled_model.nc").is_file()
+    m = CoupledModel.from_netcdf(out / "coupled_model.nc")
+    assert m.dofs == ("sway", "heave", "roll") and m.memory.order > 0
+    sim = CliRunner().invoke(app, ["simulate", str(out / "coupled.toml"), "-o", str(tmp_path / "run"), "--t-end",
+                                   "20"])
+    assert sim.exit_code == 0, sim.output

@@ -516,6 +516,24 @@ def wave_moment_line(has_f4: bool, otherwise: str) -> str:
     return f"wave moment: {otherwise}; the model carries no hull F4 ([model.wave_moment])"
 
 
+def coupled_scenario(model, *, name, model_file, wave_amplitude=0.0, initial_angle_deg=5.0, periods=60) -> str:
+    """The text of a ``[coupled]`` scenario for a coupled model file: a regular beam wave of ``wave_amplitude`` [m]
+    at the natural roll frequency, or (0) a free decay from ``initial_angle_deg``."""
+    import json
+
+    w = model.natural_roll_frequency
+    states = model.memory.order if model.memory else 0
+    lines = [f"name = {json.dumps(name)}",
+             f"description = {json.dumps(', '.join(model.dofs) + f' free; memory of {states} states')}",
+             "[coupled]", f"model = {json.dumps(str(model_file))}"]
+    if wave_amplitude > 0:
+        lines += ["[[coupled.waves]]", f"amplitude = {float(wave_amplitude)!r}", f"omega = {w!r}", "heading_deg = 90.0"]
+    lines += ["[simulation]", f"t_end = {periods * 2 * math.pi / w!r}", f"output_step = {2 * math.pi / w / 40!r}"]
+    if wave_amplitude <= 0:
+        lines.append(f"initial_angle_deg = {float(initial_angle_deg)!r}")
+    return "\n".join(lines) + "\n"
+
+
 def _floats(values) -> str:
     return "[" + ", ".join(repr(float(v)) for v in values) + "]"
 

@@ -103,8 +103,12 @@ class HullOptions:
     raos: Annotated[bool, typer.Option(
         "--raos", help="also the coupled sway-heave-roll RAOs (raos.nc; six dofs with --kyy and --kzz) at the plot "
                        "frequencies and headings 0, 45, ..., 180 deg")] = False
-    kyy: Annotated[float, typer.Option("--kyy", help="dry pitch radius of gyration [m] (with --raos)")] = None
-    kzz: Annotated[float, typer.Option("--kzz", help="dry yaw radius of gyration [m] (with --raos)")] = None
+    kyy: Annotated[float, typer.Option("--kyy", help="dry pitch radius of gyration [m] (with --raos or --coupled)")] = None
+    kzz: Annotated[float, typer.Option("--kzz", help="dry yaw radius of gyration [m] (with --raos or --coupled)")] = None
+    coupled: Annotated[bool, typer.Option(
+        "--coupled", help="also the coupled time-domain model (coupled_model.nc: Cummins' equations with the memory "
+                          "fitted, sway-heave-roll, six dofs with --kyy and --kzz) and a [coupled] scenario "
+                          "(coupled.toml) for shiproll simulate")] = False
     refine: Annotated[bool, typer.Option(
         "--refine/--no-refine", help="subdivide BEM panels coarser than the highest frequency and the draught need "
                                      "(default: a mesh file's panels yes, a section table's no); the counts are "
@@ -122,6 +126,7 @@ class HullRun:
     bem: xr.Dataset
     wave_moment: HullMomentTable
     motions: xr.Dataset | None = None
+    coupled: object = None
 
 
 @options_command(HullOptions)
@@ -163,7 +168,20 @@ def _compute(o: HullOptions, bk) -> HullRun:
     omegas = np.linspace(0.4, 2.0, max(int(o.n_omega), 2)) * r.omega_n
     bem = radiation(r.hull, omegas, kg=o.kg, draught=r.draught, rho=o.rho, refine=o.refine, progress=True)
     table = _wave_moment_table(r, o.wave_moment_band, o.wave_moment_n, o.headings_deg)
-    return HullRun(h, r, bem, table, _raos(o, r, omegas, bk) if o.raos else None)
+    return HullRun(h, r, bem, table, _raos(o, r, omegas, bk) if o.raos else None,
+                   _coupled(o, r, bk) if o.coupled else None)
+
+
+def _coupled(o: HullOptions, r, bk):
+    """The hull's Cummins model (six dofs with --kyy and --kzz, else sway, heave and roll)."""
+    from ..coupled import DOFS
+    from ..hull.cummins import cummins_model
+    from ..hull.seakeeping import BEAM_SEA_DOFS
+
+    six = o.kyy is not None and o.kzz is not None
+    return cummins_model(r.hull, kg=o.kg, kxx=o.kxx, kyy=o.kyy, kzz=o.kzz, draught=r.draught, rho=o.rho,
+                         free=DOFS if six else BEAM_SEA_DOFS, speed=o.speed, bilge_keels=bk, refine=o.refine,
+                         damping="ikeda" if o.damping == "ikeda" else "none")
 
 
 def _roll_model(o: HullOptions, h, bk):
@@ -212,6 +230,13 @@ def _write(o: HullOptions, run: HullRun) -> None:
     _plots(output, r, run.bem, name)
     if run.motions is not None:
         to_netcdf(run.motions, output / "raos.nc")
+    if run.coupled is not None:
+        from ..scenario import coupled_scenario
+
+        run.coupled.to_netcdf(output / "coupled_model.nc")
+        (output / "coupled.toml").write_text(coupled_scenario(run.coupled, name=f"{name}: coupled model",
+                                                              model_file="coupled_model.nc",
+                                                              wave_amplitude=o.wave_amplitude))
     text = roll_model_scenario(r, name=f"{name}: roll model", wave_moment=run.wave_moment,
                                wave_amplitude=o.wave_amplitude)
     (output / "roll_model.toml").write_text(text)
@@ -242,6 +267,13 @@ def _print_summary(o: HullOptions, run: HullRun) -> None:
         console.print(f"coupled RAOs ({', '.join(motions.attrs['free_dofs'].split())} free) in raos.nc; beam-sea roll "
                       f"peak {float(beam_sea.rao_amplitude.sel(dof='roll')[i]):.4g} rad/m at "
                       f"{float(motions.omega[i]):.4g} rad/s")
+    if run.coupled is not None:
+        m = run.coupled
+        errors = m.memory.report().memory_fit_error.values
+        console.print(escape(f"coupled model ({', '.join(m.dofs)} free, {m.memory.order} memory states, fit error "
+                             f"at most {100 * errors.max():.2f} % of each kernel's peak) in coupled_model.nc; "
+                             f"natural roll frequency with A_inf {m.natural_roll_frequency:.4g} rad/s"))
+        console.print(f"simulate it with: shiproll simulate {output / 'coupled.toml'}")
     console.print(f"Results in [bold]{output}[/]; simulate with: shiproll simulate {output / 'roll_model.toml'}")
 
 
