@@ -42,7 +42,9 @@ def solve_ivp_run(model, forces, t_eval, rtol, atol):
     from shiproll.coupled.simulate import pack
 
     sys, lin = pack(model, forces)
-    P, Q, R, Am, Bm, Wc, Ws, wq, wo = lin
+    P, Q, R = lin[:3]
+    Wc, Ws, wq, wo = lin[8:]
+    Am, Bm, _ = model.memory.matrices()          # the dense realisation, as one would write it in numpy
     n = len(model.dofs)
     r = model.roll_index
     roll = model.roll_model()

@@ -167,6 +167,32 @@ class Memory:
             o += k
         return a, b, c
 
+    def blocks(self, dofs=None):
+        """The realisation state by state, over ``dofs`` (default its own): ``(s, w, partner, b, source, c, target)``
+        with ``z_m' = s[m] z_m + w[m] z_partner[m] + b[m] x'_source[m]`` and ``mu_target[m] += c[m] z_m`` (the
+        block-diagonal form of :meth:`matrices`, which the compiled integrator steps in O(states))."""
+        dofs = self.dofs if dofs is None else tuple(dofs)
+        s, w, partner, b, source, c, target = ([] for _ in range(7))
+        o = 0
+        for (di, dj), f in self.fits.items():
+            if di not in dofs or dj not in dofs:
+                continue
+            k = f.order
+            for q in range(k):
+                s.append(f.a[q, q])
+                mate = q + 1 if (q + 1 < k and f.a[q, q + 1] != 0.0) else (q - 1 if q > 0 and f.a[q, q - 1] != 0.0
+                                                                           else q)
+                w.append(f.a[q, mate] if mate != q else 0.0)
+                partner.append(o + mate)
+                b.append(f.b[q])
+                source.append(dofs.index(dj))
+                c.append(f.c[q])
+                target.append(dofs.index(di))
+            o += k
+        f64 = [np.asarray(x, float) for x in (s, w)]
+        return (f64[0], f64[1], np.asarray(partner, np.int64), np.asarray(b, float), np.asarray(source, np.int64),
+                np.asarray(c, float), np.asarray(target, np.int64))
+
     def report(self):
         """The order and errors of every fitted kernel as an ``xarray.Dataset`` over ``pair``."""
         import xarray as xr

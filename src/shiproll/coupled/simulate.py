@@ -33,9 +33,12 @@ def pack(model, forces=None, barrier=None):
     C[r, r] = 0.0   # roll's own restoring and damping are the roll model's (per unit effective inertia)
     D[r, r] = 0.0
     if model.memory is not None:
-        am, bm, cm = model.memory.matrices(model.dofs)
+        ms, mw, mp, mb, mv, mc, mt = model.memory.blocks(model.dofs)
     else:
-        am, bm, cm = np.zeros((0, 0)), np.zeros((0, n)), np.zeros((n, 0))
+        ms, mw, mb, mc = (np.zeros(0) for _ in range(4))
+        mp, mv, mt = (np.zeros(0, np.int64) for _ in range(3))
+    cm = np.zeros((n, ms.size))
+    cm[mt, np.arange(ms.size)] = mc      # mu = C_m z: each state feeds one force
     if forces is None:
         wo, fc, fs = np.zeros(0), np.zeros((n, 0)), np.zeros((n, 0))
     else:
@@ -44,7 +47,8 @@ def pack(model, forces=None, barrier=None):
         fs = W @ forces.amplitude.imag.T
     wq = W[:, r] / W[r, r]
     c = np.ascontiguousarray
-    lin = (c(W @ C), c(W @ D), c(W @ cm), c(am), c(bm), c(fc), c(fs), c(wq), c(np.asarray(wo, float)))
+    lin = (c(W @ C), c(W @ D), c(W @ cm), c(ms), c(mw), c(mp), c(mb), c(mv), c(fc), c(fs), c(wq),
+           c(np.asarray(wo, float)))
     sys = pack_system(model.roll_model(), None, barrier)
     return sys, lin
 

@@ -47,13 +47,13 @@ STICK_FRICTION, STICK_BARRIER = 0.0, 1.0
 @njit(**_INNER)
 def linear_roll(t, y, lin, nd, r):
     """``f_lin``: the roll acceleration of the linear terms alone [1/s^2] (see :func:`rhs`)."""
-    Pm, Qm, Rm, Am, Bm, Wc, Ws, wq, wo = lin
+    Pm, Qm, Rm, ms, mw, mp, mb, mv, Wc, Ws, wq, wo = lin
     acc = 0.0
     for k in range(wo.shape[0]):
         acc += Wc[r, k] * np.cos(wo[k] * t) + Ws[r, k] * np.sin(wo[k] * t)
     for j in range(nd):
         acc -= Pm[r, j] * y[j] + Qm[r, j] * y[nd + j]
-    for m in range(Am.shape[0]):
+    for m in range(ms.shape[0]):
         acc -= Rm[r, m] * y[2 * nd + m]
     return acc
 
@@ -61,8 +61,8 @@ def linear_roll(t, y, lin, nd, r):
 @njit(**_INNER)
 def rhs(t, y, s, held, sys, lin, nd, r, out):
     """Write ``dy/dt`` into ``out`` on roll's branch ``s = sgn(x_r')``; ``held``: roll rests (``x_r'' = 0``)."""
-    Pm, Qm, Rm, Am, Bm, Wc, Ws, wq, wo = lin
-    nm = Am.shape[0]
+    Pm, Qm, Rm, ms, mw, mp, mb, mv, Wc, Ws, wq, wo = lin
+    nm = ms.shape[0]
     for i in range(nd):
         out[i] = y[nd + i]
         acc = 0.0
@@ -82,13 +82,10 @@ def rhs(t, y, s, held, sys, lin, nd, r, out):
         out[nd + i] += wq[i] * a_roll
     if held:
         out[nd + r] = 0.0
+    # the memory's realisation is block-diagonal in 1x1 and 2x2 blocks, each driven by one velocity:
+    # z_m' = s_m z_m + w_m z_(partner m) + b_m x'_(source m)
     for m in range(nm):
-        acc = 0.0
-        for j in range(nm):
-            acc += Am[m, j] * y[2 * nd + j]
-        for j in range(nd):
-            acc += Bm[m, j] * y[nd + j]
-        out[2 * nd + m] = acc
+        out[2 * nd + m] = ms[m] * y[2 * nd + m] + mw[m] * y[2 * nd + mp[m]] + mb[m] * y[nd + mv[m]]
 
 
 @njit(**_INNER)
@@ -284,14 +281,14 @@ def _impulse(y, nd, r, wq, v_new):
 def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     """Integrate one coupled trajectory from ``t0`` to ``t1`` with the engine's :class:`Options` ``opt``.
 
-    ``lin = (P, Q, R, A_m, B_m, W_cos, W_sin, w, omega)``: ``W (C, D, C_m)``, the memory's ``A_m``, ``B_m``,
-    the accelerations ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``, the
-    impulse direction ``w``; ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
+    ``lin = (P, Q, R, s, w_m, partner, b, source, W_cos, W_sin, w, omega)``: ``W (C, D, C_m)``; the memory's
+    block-diagonal realisation by state, ``z_m' = s_m z_m + w_m z_partner + b_m x'_source``; the accelerations
+    ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``; the impulse direction ``w``; ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
     Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters, y_end)``; ``out`` rows are
     ``(t, x..., x'..., z...)``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
     ``(start, end, phi, kind)``, ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
     """
-    wq = lin[7]
+    wq = lin[10]
     n = y_init.shape[0]
     y = y_init.copy()
     k = np.empty((7, n))
