@@ -52,7 +52,8 @@ def sweep(progress=False):
                             progress=progress, **load)
     single = sr.hull.roll_model(h, rho=1000.0, **load)
     w_n = coupled.natural_roll_frequency
-    omegas = w_n * np.linspace(0.8, 1.2, 17)
+    # dense through the resonance (the ship is lightly damped at rest), coarser on the flanks
+    omegas = w_n * np.unique(np.round(np.r_[np.linspace(0.85, 1.15, 7), np.linspace(0.97, 1.03, 13)], 6))
     opts = dict(direction="up", capsize_angle=False, steady_rtol=1e-5, max_cycles=600, rtol=1e-8, atol=1e-10)
     cds = herm_sweep(coupled, omegas, MOMENT, inertia=coupled.effective_roll_inertia, **opts)
     sds = herm_sweep(single.model, omegas, MOMENT, inertia=single.total_inertia, **opts)

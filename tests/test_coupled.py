@@ -316,6 +316,14 @@ def test_bad_input_gets_one_sentence():
     with pytest.raises(ValueError, match="carries no wave excitation"):
         m.regular_wave(0.1, 1.0)
     assert isinstance(m.roll_moment(1.0, 1.0), HarmonicForces)
+    from shiproll.hull import Hull, cummins_model
+
+    box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(4, 2, 2))
+    with pytest.raises(ValueError, match=r"springs must be a \{dof: value\} dict or a 3 x 3 matrix over sway, heave, "
+                                         r"roll; got shape \(2, 2\)"):
+        cummins_model(box, kg=1.0, kxx=1.6, springs=np.eye(2), progress=False)
+    with pytest.raises(ValueError, match="the dof 'sway' is named twice"):
+        cummins_model(box, kg=1.0, kxx=1.6, free=("sway", "sway", "roll"), progress=False)
 
 
 def test_herm_sweep_of_a_coupled_model_equals_the_impedance_solution():

@@ -118,9 +118,11 @@ def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, drau
     from ..model import GZCurve
     from .rollmodel import check_bilge_keels, check_speed, gz_angles, ikeda_damping
 
+    from ..coupled.model import check_dofs as check_free
+
     if damping not in ("ikeda", "none"):
         raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
-    free = check_dofs(free, "free")
+    free = check_free(free)   # a dof named twice is refused, not merged
     if "roll" not in free:
         raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
     kg = positive_float("kg", kg)
