@@ -65,7 +65,9 @@ def main(argv=None) -> int:
     parser.add_argument("--plot", type=Path, default=None, help="write the sweep's figure here")
     args = parser.parse_args(argv)
     cds, sds, model = sweep(progress=True)
-    print(f"KVLCC2 1:68, six dofs free, {model.memory.order} memory states; roll moment {MOMENT} N m")
+    errors = model.memory.report().memory_fit_error.values
+    print(f"KVLCC2 1:68, six dofs free, {model.memory.order} memory states (fit errors {100 * errors.min():.2f} to "
+          f"{100 * errors.max():.2f} % of each kernel's peak); roll moment {MOMENT} N m")
     print(" omega [rad/s]  roll coupled [deg]  roll alone [deg]  lag coupled [deg]  lag alone [deg]  sway [mm]  "
           "yaw [deg]")
     for k, w in enumerate(cds.omega.values):

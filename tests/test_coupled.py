@@ -466,3 +466,25 @@ def test_shiproll_hull_writes_the_coupled_model_and_its_scenario(tmp_path, monke
     sim = CliRunner().invoke(app, ["simulate", str(out / "coupled.toml"), "-o", str(tmp_path / "run"), "--t-end",
                                    "20"])
     assert sim.exit_code == 0, sim.output
+
+
+@pytest.mark.slow
+def test_the_readme_kvlcc2_herm_figures():
+    """The README's KVLCC2 sweep (examples/kvlcc2_herm_coupled.py): peaks, the 90 deg crossing, sway and yaw."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "kvlcc2_herm_coupled.py"
+    spec = importlib.util.spec_from_file_location("kvlcc2_herm_coupled", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    cds, sds, _ = mod.sweep()
+    i, j = int(np.nanargmax(cds.roll_amplitude.values)), int(np.nanargmax(sds.roll_amplitude.values))
+    assert math.degrees(float(cds.roll_amplitude[i])) == pytest.approx(2.60, abs=0.005)
+    assert math.degrees(float(sds.roll_amplitude[j])) == pytest.approx(2.57, abs=0.005)
+    w = cds.omega.values
+    k = int(np.flatnonzero(cds.phase_shift.values > 90.0)[0])
+    assert w[k - 1] == pytest.approx(2.448, abs=5e-4) and w[k] == pytest.approx(2.461, abs=5e-4)
+    assert float(sds.phase_shift[k - 1]) > 90.0           # roll alone passes 90 deg just below
+    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.42, abs=0.005)
+    assert math.degrees(float(cds.yaw_amplitude[i])) == pytest.approx(0.028, abs=0.0005)

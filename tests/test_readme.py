@@ -92,6 +92,16 @@ def _block_hull(ns):  # box barge: hydrostatics with units, a vanishing angle, t
     assert model.omega_n > 0 and model.zeta > 0
 
 
+def _block_coupled(ns):  # a box free in sway, heave and roll in a wave at the roll resonance, against a barrier
+    model, res = ns["model"], ns["res"]
+    assert model.dofs == ("sway", "heave", "roll")
+    assert model.memory.report().memory_fit_error.values.max() < 0.03     # what the block prints: about 2 %
+    assert res.status == 0 and len(res.impacts) > 10
+    np.testing.assert_allclose(res.impacts["angle"], np.radians(-5.0))
+    ds = res.to_xarray()
+    assert ds.sway.attrs["units"] == "m" and float(np.abs(ds.heave).max()) > 0.05
+
+
 def _block_parametric(ns):  # KVLCC2 in a wave: "h = 0.0203", GM 5.512 .. 5.756 (5.669 calm), 16 kn at 1.9999
     wave, pts, chart = ns["wave"], ns["pts"], ns["chart"]
     assert float(wave.gm_wave.min()) == pytest.approx(5.512, abs=5e-4)
@@ -160,6 +170,7 @@ CLAIMS = [
     ("sr.ExponentialRestitution(-0.209, -0.0296)", _block_chatter),
     ("from shiproll.hull.damping import ikeda", _block_ikeda),
     ("Hull.box(length=10.0", _block_hull),
+    ("cummins_model(box", _block_coupled),
     ("gz_in_waves(ship", _block_parametric),
     ("sr.seaway.DeadShip(ship, sea)", _block_seaway),
     ("parametric_level1(ship", _block_sgisc),
