@@ -277,230 +277,185 @@ def _impulse(y, nd, r, wq, v_new):
     y[nd + r] = v_new
 
 
+@njit(**_INNER)
+def _log(out, n_out, t, y, row):
+    """Append the state at ``t`` to the output of every step (``t_eval=None``)."""
+    row[0] = t
+    for i in range(y.shape[0]):
+        row[1 + i] = y[i]
+    return _push(out, n_out, row)
+
+
+@njit(**_INNER)
+def _advance(y, z, k, n):
+    """Take the step: ``y <- z`` and the last stage as the next first one (first same as last)."""
+    for i in range(n):
+        y[i] = z[i]
+        k[0, i] = k[6, i]
+
+
+@njit(**_INNER)
+def _impact(t, y, sys, lin, nd, r, index, chatter_height):
+    """Impact number ``index`` at the barrier, applied to ``y`` (an impulse on roll alone): ``(v_minus, outcome,
+    tail)`` as :func:`shiproll.engine.contact.bounce` decides them."""
+    v_minus = y[nd + r]
+    v_plus, e_imp, outcome, tail = bounce(v_minus, index, _free(t, y, sys, lin, nd, r), sys, chatter_height)
+    y[r] = sys[PHIB]
+    _impulse(y, nd, r, lin[10], v_plus if outcome == FLY else 0.0)
+    return v_minus, outcome, tail
+
+
+@njit(**_INNER)
+def _attempt(t, y, hstep, s, held, sys, lin, nd, r, k, w, z, e, opt):
+    """One step and its error control: ``(code, hstep, err)``, code 1 accepted, 0 retry with ``hstep``, < 0 a
+    status (the step collapsed)."""
+    step(t, y, hstep, s, held, sys, lin, nd, r, k, w, z, e)
+    for i in range(y.shape[0]):
+        if not (np.isfinite(z[i]) and np.isfinite(e[i])):
+            code, hstep = quarter(hstep, t)
+            return code, hstep, 0.0
+    err = error_norm(y, z, e, opt.rtol, opt.atol)
+    if err > 1.0 and opt.fixed_step <= 0.0:
+        code, hstep = shrink(err, hstep, 0.2, t)
+        return code, hstep, err
+    return 1, hstep, err
+
+
+@njit(**_INNER)
+def _hold_ends(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w):
+    """Where in a held step the free force lets roll go: ``(theta, direction)``, theta 2 if it holds throughout
+    (tested at the quarter points, then bisected)."""
+    prev = 0.0
+    for th_s in (0.25, 0.5, 0.75, 1.0):
+        dense(k, hstep, y, th_s, w)
+        if _leaves(_free(t + th_s * hstep, w, sys, lin, nd, r), mf, at_barrier) != 0.0:
+            return _release(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w, prev, th_s)
+        prev = th_s
+    return 2.0, 0.0
+
+
+@njit(**_INNER)
+def _step_size(t, t1, h, held, sys, opt):
+    """The next step ``(hstep, last)``: capped while roll rests (the release scan's sub-step, a table's breakpoint)
+    and cut to end at ``t1``."""
+    hmax = opt.max_step
+    if held:
+        hmax = min(hmax, sys[STUCKDT], max(next_breakpoint(t, sys) - t, 1e-12))
+    hstep = opt.fixed_step if opt.fixed_step > 0.0 else min(h, hmax)
+    if t + hstep * (1.0 + 1e-9) >= t1:
+        return t1 - t, True
+    return hstep, False
+
+
 @njit(**_JIT)
 def integrate(sys, lin, nd, r, y_init, t0, t1, t_eval, opt):
     """Integrate one coupled trajectory from ``t0`` to ``t1`` with the engine's :class:`Options` ``opt``.
 
     ``lin = (P, Q, R, s, w_m, partner, b, source, W_cos, W_sin, w, omega)``: ``W (C, D, C_m)``; the memory's
     block-diagonal realisation by state, ``z_m' = s_m z_m + w_m z_partner + b_m x'_source``; the accelerations
-    ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``; the impulse direction ``w``; ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
+    ``W F`` of the harmonic forces as ``W_cos cos(omega t) + W_sin sin(omega t)``; the impulse direction ``w``;
+    ``nd`` degrees of freedom, roll at ``r``; ``y_init`` the state ``(x, x', z)``.
     Returns ``(out, n_out, impacts, n_imp, sticks, n_stk, status, t_end, counters, y_end)``; ``out`` rows are
     ``(t, x..., x'..., z...)``, ``impacts`` rows ``(t, phi, v_before, v_after)``, ``sticks`` rows
     ``(start, end, phi, kind)``, ``counters`` = ``(nfev, n_accepted, n_rejected, work)``.
     """
-    wq = lin[10]
     n = y_init.shape[0]
     y = y_init.copy()
-    k = np.empty((7, n))
-    kt = np.empty((7, n))
-    k2 = np.empty((7, 2))
-    coef = np.empty((2, 5))
-    w = np.empty(n)
-    z = np.empty(n)
-    e = np.empty(n)
-    row = np.empty(1 + n)
-    has_bar = sys[HASBAR] != 0.0
-    phib = sys[PHIB]
-    mf = sys[MF]
-    dense_all = opt.dense_all
+    k, kt = np.empty((7, n)), np.empty((7, n))
+    k2, coef = np.empty((7, 2)), np.empty((2, 5))
+    w, z, e, row = np.empty(n), np.empty(n), np.empty(n), np.empty(1 + n)
+    has_bar, phib, mf, dense_all = sys[HASBAR] != 0.0, sys[PHIB], sys[MF], opt.dense_all
     watch_v = has_bar or mf != 0.0 or sys[QA] != 0.0 or np.isfinite(opt.cap_hi) or np.isfinite(opt.cap_lo)
-    hold_dt = sys[STUCKDT]
-
     out = np.empty((1024, 1 + n)) if dense_all else np.empty((t_eval.shape[0], 1 + n))
-    imp = np.empty((64, 4))
-    stk = np.empty((16, 4))
+    imp, stk = np.empty((64, 4)), np.empty((16, 4))
     n_out = n_imp = n_stk = np.int64(0)
     nfev = nacc = nrej = work = 0
     status = st.DONE
-
     t = t0
     s = 1.0 if y[nd + r] >= 0.0 else -1.0
     action, at_barrier = start_action(y[r], y[nd + r], sys)
     if dense_all:
-        row[0] = t
-        row[1:] = y
-        out, n_out = _push(out, n_out, row)
+        out, n_out = _log(out, n_out, t, y, row)
     else:
         n_out = _emit_state(out, n_out, t_eval, t0, y, nd)
-
-    held = False
-    hold_start = t
-    tail_end = -np.inf
-    need_f0 = True
-    h = 0.0
-    rejected = False
-
+    held, hold_start, tail_end, need_f0, h, rejected = False, t, -np.inf, True, 0.0, False
     while True:
-        # ------------------------------------------------------------ impact at the barrier
-        if action == IMPACT:
-            action = NONE
-            v_minus = y[nd + r]
-            f = _free(t, y, sys, lin, nd, r)
-            v_plus, e_imp, outcome, tail = bounce(v_minus, n_imp, f, sys, opt.chatter_height)
-            y[r] = phib
-            _impulse(y, nd, r, wq, v_plus if outcome == FLY else 0.0)
+        if action == IMPACT:   # the contact rules at the barrier; the closed-form tail of impacts holds roll there
+            v_minus, outcome, tail = _impact(t, y, sys, lin, nd, r, n_imp, opt.chatter_height)
             imp, n_imp = _push(imp, n_imp, np.array([t, phib, v_minus, y[nd + r]]))
             if dense_all:
-                row[0] = t
-                row[1:] = y
-                out, n_out = _push(out, n_out, row)
-            need_f0 = True
-            if outcome == FLY:
-                s = 1.0
-            else:
-                at_barrier = True
-                action = REST
-                if outcome == TAIL:
-                    # the closed-form tail of impacts: roll is held on the barrier over it (as the
-                    # one-degree-of-freedom engine holds it) and a stick is counted from its end
-                    tail_end = t + tail
-
-        # ------------------------------------------------------------ at rest: leave or hold
-        if action == REST:
-            action = NONE
+                out, n_out = _log(out, n_out, t, y, row)
+            action, need_f0, s = (NONE, True, 1.0) if outcome == FLY else (REST, True, s)
+            at_barrier = at_barrier or outcome != FLY
+            tail_end = t + tail if outcome == TAIL else tail_end
+        if action == REST:     # Filippov's rule: leave, or hold (a stick counted from the end of a tail)
+            action, need_f0 = NONE, True
             y[nd + r] = 0.0
             d = rest_direction(_free(t, y, sys, lin, nd, r), mf, at_barrier)
-            need_f0 = True
-            if d == 0.0:
-                held = True
-                hold_start = max(t, tail_end)
-            else:
-                at_barrier = False
-                s = d
+            held, hold_start = (True, max(t, tail_end)) if d == 0.0 else (held, hold_start)
+            at_barrier, s = (at_barrier, s) if d == 0.0 else (False, d)
             tail_end = -np.inf
-        if action == CAPSIZE:
-            status = st.CAPSIZED
+        if action == CAPSIZE or t >= t1 or work >= opt.max_work:
+            status = st.CAPSIZED if action == CAPSIZE else (st.DONE if t >= t1 else st.BUDGET)
             break
-        if t >= t1:
-            break
-        if work >= opt.max_work:
-            status = st.BUDGET
-            break
-
-        # ------------------------------------------------------------ one step (of flight, or held)
         if need_f0:
             rhs(t, y, s, held, sys, lin, nd, r, k[0])
-            nfev += 1
-            need_f0 = False
+            nfev, need_f0 = nfev + 1, False
             if h == 0.0:
                 h = initial_step(t, y, k[0], s, held, sys, lin, nd, r, opt.rtol, opt.atol, opt.max_step, w, k[1])
                 nfev += 1
-        hmax = opt.max_step
-        if held:
-            hmax = min(hmax, hold_dt, max(next_breakpoint(t, sys) - t, 1e-12))
-        hstep = opt.fixed_step if opt.fixed_step > 0.0 else min(h, hmax)
-        last = False
-        if t + hstep * (1.0 + 1e-9) >= t1:
-            hstep = t1 - t
-            last = True
-        step(t, y, hstep, s, held, sys, lin, nd, r, k, w, z, e)
-        nfev += 6
-        finite = True
-        for i in range(n):
-            if not (np.isfinite(z[i]) and np.isfinite(e[i])):
-                finite = False
-        err = 0.0
-        code = 1
-        if not finite:
-            code, hstep = quarter(hstep, t)
-        else:
-            err = error_norm(y, z, e, opt.rtol, opt.atol)
-            if err > 1.0 and opt.fixed_step <= 0.0:
-                code, hstep = shrink(err, hstep, 0.2, t)
-        work += 1
+        hstep, last = _step_size(t, t1, h, held, sys, opt)
+        code, hstep, err = _attempt(t, y, hstep, s, held, sys, lin, nd, r, k, w, z, e, opt)
+        nfev, work = nfev + 6, work + 1
         if code < 0:
             status = code
             break
         if code == 0:
-            nrej += 1
-            h = hstep
-            rejected = True
+            nrej, h, rejected = nrej + 1, hstep, True
             continue
         nacc += 1
         t_new = t1 if last else t + hstep
-
-        if held:
-            # the rest ends where the free force leaves the friction band (tested at the quarter points too)
-            th_rel = 2.0
-            d_rel = 0.0
-            prev = 0.0
-            for th_s in (0.25, 0.5, 0.75, 1.0):
-                dense(k, hstep, y, th_s, w)
-                if _leaves(_free(t + th_s * hstep, w, sys, lin, nd, r), mf, at_barrier) != 0.0:
-                    th_rel, d_rel = _release(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w, prev, th_s)
-                    break
-                prev = th_s
-            t_stop = t_new if th_rel > 1.0 else t + th_rel * hstep
-            if not dense_all:
-                n_out = _emit(out, n_out, t_eval, t, t_stop, hstep, y, k, w, nd)
-            if th_rel > 1.0:
-                for i in range(n):
-                    y[i] = z[i]
-                    k[0, i] = k[6, i]
-            else:
-                dense(k, hstep, y, th_rel, w)
-                for i in range(n):
-                    y[i] = w[i]
-                need_f0 = True
-            y[nd + r] = 0.0
-            t = t_stop
-            if dense_all:
-                row[0] = t
-                row[1:] = y
-                out, n_out = _push(out, n_out, row)
-            h = hstep * grow(err, 0.2, rejected)
-            rejected = False
-            if th_rel <= 1.0 or t >= t1:
-                kind = STICK_BARRIER if at_barrier else STICK_FRICTION
-                if t > hold_start and (mf > 0.0 or kind == STICK_BARRIER):
-                    stk, n_stk = _push(stk, n_stk, np.array([hold_start, t, y[r], kind]))
-                if th_rel <= 1.0:
-                    held = False
-                    at_barrier = False
-                    s = d_rel
-            continue
-
-        # events of roll inside the accepted step, on its dense output
-        _roll_coefficients(k, hstep, y, nd, r, k2, coef)
-        th_ev, ev_act, ev_comp, ev_level = find_event(coef, z[r], z[nd + r], watch_v, s, has_bar, phib,
-                                                      opt.cap_hi, opt.cap_lo, s, False)
-        if ev_act == NONE:
+        th_ev, ev_act, ev_comp, ev_level, d_rel = 2.0, NONE, 0, 0.0, 0.0
+        if held:               # the rest ends where the free force leaves the friction band
+            th_ev, d_rel = _hold_ends(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w)
+        else:                  # roll's events inside the step, on its dense output
+            _roll_coefficients(k, hstep, y, nd, r, k2, coef)
+            th_ev, ev_act, ev_comp, ev_level = find_event(coef, z[r], z[nd + r], watch_v, s, has_bar, phib,
+                                                          opt.cap_hi, opt.cap_lo, s, False)
+        if th_ev > 1.0:        # nothing happened: take the step
             if not dense_all:
                 n_out = _emit(out, n_out, t_eval, t, t_new, hstep, y, k, w, nd)
             t = t_new
-            for i in range(n):
-                y[i] = z[i]
-                k[0, i] = k[6, i]
-            if dense_all:
-                row[0] = t
-                row[1:] = y
-                out, n_out = _push(out, n_out, row)
-            h = hstep * grow(err, 0.2, rejected)
-            rejected = False
-            continue
-
-        th, n_ref = _refine(t, y, hstep, th_ev, ev_comp, ev_level, s, sys, lin, nd, r, k, kt, w, z, e)
-        nfev += 6 * n_ref
-        t_ev = t + th * hstep
-        if not dense_all:
-            n_out = _emit(out, n_out, t_eval, t, t_ev, hstep, y, k, w, nd)
-        t = t_ev
-        for i in range(n):
-            y[i] = z[i]
-        if ev_comp == 0:
-            y[r] = ev_level
-        else:
+            _advance(y, z, k, n)
+            h, rejected = hstep * grow(err, 0.2, rejected), False
+        elif held:             # released inside the step: roll leaves from rest there
+            if not dense_all:
+                n_out = _emit(out, n_out, t_eval, t, t + th_ev * hstep, hstep, y, k, w, nd)
+            dense(k, hstep, y, th_ev, w)
+            y[:] = w
+            t, need_f0, h, rejected = t + th_ev * hstep, True, hstep * grow(err, 0.2, rejected), False
+        else:                  # an event: refined with full steps, acted on at the top of the loop
+            th, n_ref = _refine(t, y, hstep, th_ev, ev_comp, ev_level, s, sys, lin, nd, r, k, kt, w, z, e)
+            nfev, work = nfev + 6 * n_ref, work + 1
+            if not dense_all:
+                n_out = _emit(out, n_out, t_eval, t, t + th * hstep, hstep, y, k, w, nd)
+            t = t + th * hstep
+            y[:] = z
+            if ev_comp == 0:
+                y[r] = ev_level
+            else:
+                y[nd + r] = 0.0
+            rejected, h, need_f0, action = False, hstep, True, ev_act
+        if held:
             y[nd + r] = 0.0
-        rejected = False
-        h = hstep
-        need_f0 = True
-        work += 1
+            if th_ev <= 1.0 or t >= t1:    # the stick ends (released, or the run does)
+                kind = STICK_BARRIER if at_barrier else STICK_FRICTION
+                if t > hold_start and (mf > 0.0 or kind == STICK_BARRIER):
+                    stk, n_stk = _push(stk, n_stk, np.array([hold_start, t, y[r], kind]))
+                if th_ev <= 1.0:
+                    held, at_barrier, s = False, False, d_rel
         if dense_all:
-            row[0] = t
-            row[1:] = y
-            out, n_out = _push(out, n_out, row)
-        action = ev_act
-
+            out, n_out = _log(out, n_out, t, y, row)
     counters = np.array([nfev, nacc, nrej, work], dtype=np.int64)
     return out, n_out, imp, n_imp, stk, n_stk, status, t, counters, y
 
