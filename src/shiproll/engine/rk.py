@@ -20,10 +20,11 @@ _JIT = dict(cache=True, nogil=True)
 _INNER = dict(_JIT, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 
-# --- step-size control, the same for every adaptive integrator of the package (the 1-dof engine, the coupled one)
+# --- step-size control, the same for every adaptive integrator of the package (the 1-dof engine, the coupled one);
+# inlined into the step loops at numba's IR level, so the loops are the code they were when written out in them
 
 
-@njit(**_INNER)
+@njit(inline="always", **_INNER)
 def shrink(err, hstep, expo, t):
     """A rejected step (``err > 1``): ``(code, h_new)`` with code 0 (retry with ``h_new``) or ``STEP_UNDERFLOW``
     when the step has fallen to round-off of ``t``."""
@@ -31,7 +32,7 @@ def shrink(err, hstep, expo, t):
     return (st.STEP_UNDERFLOW if h_new < 2e-15 * max(abs(t), 1.0) else 0), h_new
 
 
-@njit(**_INNER)
+@njit(inline="always", **_INNER)
 def quarter(hstep, t):
     """A step whose result is not finite: ``(code, h_new)``, a quarter of the step, or ``NONFINITE`` when that
     falls to round-off of ``t`` (the motion diverged)."""
@@ -39,14 +40,14 @@ def quarter(hstep, t):
     return (st.NONFINITE if h_new < 1e-14 * max(abs(t), 1.0) else 0), h_new
 
 
-@njit(**_INNER)
+@njit(inline="always", **_INNER)
 def grow(err, expo, rejected):
     """The factor of the next step after an accepted one: at most 10, at most 1 right after a rejection."""
     factor = 10.0 if err == 0.0 else min(10.0, 0.9 * err ** -expo)
     return min(factor, 1.0) if rejected else factor
 
 
-@njit(**_INNER)
+@njit(inline="always", **_INNER)
 def newton(g, dg, h, th, t):
     """One Newton correction of an event's step fraction ``th`` from the component's excursion ``g`` and its rate
     ``dg``: ``(th, more)``; ``more`` False where the correction is done (converged to round-off of ``t``) or not to
