@@ -136,7 +136,7 @@ def end_effects(omega, stretch=(1, 2, 4), cache=True, cache_dir=None) -> list:
         ds = sr.hull.radiation(hull, [omega], kg=KG / SCALE, rho=RHO, g=G, excitation=False, cache=cache,
                                cache_dir=cache_dir, progress=False)
         sec = as_sections(hull)
-        strip = strip_wave_damping(sec, omega, og=float(sec.draught.max()) - KG / SCALE, rho=RHO, g=G)
+        strip = strip_wave_damping(sec, omega, g_depth=float(sec.draught.max()) - KG / SCALE, rho=RHO, g=G)
         rows.append({"stretch": f, "kL": omega ** 2 / G * f * LPP / SCALE, "panels": int(ds.attrs["panels"]),
                      "bem": float(ds.radiation_damping[0]), "strip": float(strip)})
     return rows
@@ -214,7 +214,7 @@ def predictions(meas: dict, phi=AMPLITUDES, wave="bem", mesh="medium", cache=Tru
         w = omegas[label]
         speed = meas[runs[0]]["knots"] * 1852.0 / 3600.0 / math.sqrt(SCALE)
         common = dict(kg=kg, speed=speed, rho=RHO, nu=NU, g=G)
-        strip = strip_wave_damping(sec, w, og=sec.draught.max() - kg, rho=RHO, g=G)
+        strip = strip_wave_damping(sec, w, g_depth=sec.draught.max() - kg, rho=RHO, g=G)
         if bem is not None:
             w0 = float(bem.radiation_damping.sel(omega=w).values)
             source = f"3D BEM (Capytaine, {bem.attrs['panels']} panels, lid), zero speed"

@@ -496,3 +496,17 @@ def test_bilge_keels_agree_with_the_regression_of_the_same_method(bd, ogd, bbkb,
     simple = ikeda_simplified(omega, math.radians(deg), length=length, beam=beam, draught=draught,
                               block_coefficient=0.7, midship_coefficient=c_m, kg=kg, bilge_keels=keels)
     assert float(full.bilge_keel[0]) / float(simple.bilge_keel[0]) == pytest.approx(1.0, abs=0.2)
+
+
+def test_component_damping_takes_g_depth_and_og_is_its_deprecated_old_name():
+    from shiproll.hull.damping.wave_strip import strip_wave_damping
+
+    s = box(n=3, sigma=0.9)
+    new = strip_wave_damping(s, 3.0, g_depth=0.3)
+    with pytest.warns(DeprecationWarning, match=r"strip_wave_damping\(og=\) is now g_depth="):
+        old = strip_wave_damping(s, 3.0, og=0.3)
+    assert new == old
+    with pytest.raises(TypeError, match="give strip_wave_damping g_depth= only"):
+        strip_wave_damping(s, 3.0, g_depth=0.3, og=0.3)
+    with pytest.raises(TypeError, match=r"needs g_depth= \[m\], the depth of G below the waterline"):
+        strip_wave_damping(s, 3.0)

@@ -177,7 +177,7 @@ def _particulars(hull, kg, draught, waterline_length, rho):
     mass, vol = float(hyd.displacement), float(hyd.displacement_volume)
     B = float(hull.at_draught(d).beam if hull.draught != d else hull.beam)
     L = hull.length if waterline_length is None else positive_float("waterline_length", waterline_length)
-    og = kg - d
+    og = kg - d  # OG as shiproll.constants defines it: G above the waterline positive
     C = roll_period_coefficient(B, d, L)
     return dict(mass=mass, vol=vol, d=d, B=B, L=L, cb=vol / (L * B * d), gm=gm, og=og, r=0.73 + 0.6 * og / d,
                 C=C, T=2.0 * C * B / math.sqrt(gm))

@@ -4,8 +4,9 @@
 components (friction, eddy making, lift, wave, bilge keels) over the roll amplitude; ``ikeda_simplified`` is
 the regression of Kawahara, Maekawa & Ikeda (2009); ``split_damping`` separates ``B1`` and ``B2``.
 
-Conventions: radians, SI units; ``OG`` inside the formulas is the depth of G below the waterline (``d - KG``),
-the sign each published formula needs is applied in its module.
+Conventions: radians, SI units; ``OG = KG - d`` is the height of G above the waterline, as
+:mod:`shiproll.constants` defines it; Ikeda's formulas are written in the depth of G below it,
+``g_depth = d - KG = -OG``, the sign each published formula needs applied in its module.
 
 For developers
 --------------

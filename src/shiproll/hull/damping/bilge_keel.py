@@ -10,7 +10,8 @@ keel (on the bilge circle at 45 degrees) and ``f = 1 + 0.3 exp(-160 (1 - sigma))
 
 The normal force is the drag ``0.5 rho C_D b_BK (f r phi')|f r phi'|`` on each keel times its lever arm ``r``
 (hence ``f^2``, and two keels). ``A0``, ``B0`` integrate the assumed pressure distributions over the section
-(rounded rectangle of bilge radius ``R``; ``m1 = R/d``, ``m2 = OG/d``, OG downward)::
+(rounded rectangle of bilge radius ``R``; ``m1 = R/d``, ``m2 = g_depth/d``, with ``g_depth = d - KG`` the
+depth of G below the waterline, ``-OG``)::
 
     m3 = 1 - m1 - m2,  m4 = H0 - m1
     m5 = (0.414 H0 + 0.0651 m1^2 - (0.382 H0 + 0.0106) m1) / ((H0 - 0.215 m1)(1 - 0.215 m1))
@@ -37,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .sections import Sections, bilge_radius
+from .sections import Sections, bilge_radius, g_depth_given
 
 
 @dataclass(frozen=True)
@@ -116,8 +117,13 @@ def pressure_integrals(h0, m1, m2, s0_over_d):
     return a0, b0
 
 
-def bilge_keel_damping(sections: Sections, omega, phi_a, keels: BilgeKeels | None, *, og, rho=1025.0):
-    """Equivalent linear bilge-keel roll damping ``(B_N, B_S)`` [N m s] at amplitudes ``phi_a`` [rad]."""
+def bilge_keel_damping(sections: Sections, omega, phi_a, keels: BilgeKeels | None, *, g_depth=None, rho=1025.0,
+                       og=None):
+    """Equivalent linear bilge-keel roll damping ``(B_N, B_S)`` [N m s] at amplitudes ``phi_a`` [rad].
+
+    ``g_depth`` is the depth of G below the waterline ``d - KG`` [m]; ``og`` its old name, deprecated (it warns).
+    """
+    g_depth = g_depth_given(g_depth, og, "bilge_keel_damping")
     phi_a = np.atleast_1d(np.asarray(phi_a, dtype=float))
     if keels is None:
         return np.zeros_like(phi_a), np.zeros_like(phi_a)
@@ -130,13 +136,13 @@ def bilge_keel_damping(sections: Sections, omega, phi_a, keels: BilgeKeels | Non
     sigma = np.interp(xs, sections.x, sections.area_coefficient)
     r_b = np.interp(xs, sections.x, bilge_radius(sections))
     h0 = b / (2.0 * d)
-    r = d * np.hypot(h0 - 0.293 * r_b / d, 1.0 - og / d - 0.293 * r_b / d)
+    r = d * np.hypot(h0 - 0.293 * r_b / d, 1.0 - g_depth / d - 0.293 * r_b / d)
     f = 1.0 + 0.3 * np.exp(-160.0 * (1.0 - sigma))
     bn, bs = [], []
     for pa in phi_a:
         bn.append(np.trapezoid(section_normal_force(r, f, keels.breadth, omega, pa, rho), xs))
         s0 = 0.3 * math.pi * f * r * pa + 1.95 * keels.breadth
-        a0, b0 = pressure_integrals(h0, r_b / d, og / d, s0 / d)
+        a0, b0 = pressure_integrals(h0, r_b / d, g_depth / d, s0 / d)
         cp_minus = -22.5 * keels.breadth / (math.pi * r * f * pa) - 1.2
         per = 4.0 / (3.0 * math.pi) * rho * r ** 2 * d ** 2 * omega * pa * f ** 2 * (-a0 * cp_minus + b0 * 1.2)
         bs.append(np.trapezoid(per, xs))

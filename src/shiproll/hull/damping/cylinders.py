@@ -29,7 +29,9 @@ CYLINDER_FIT = EddyVariant(amplitude=3.665524, width=175.80836, on="bilge_radius
 
 def read_cylinders(path, bilge_radius: dict | None = None) -> dict[str, np.ndarray]:
     """The cylinder table as arrays: ``model, phi_a, omega_hat, beam, draught, length, volume, sigma,
-    og, bilge_radius, measured`` (``B_E0_HAT``), ``c_r`` (measured C_R).
+    g_depth, bilge_radius, measured`` (``B_E0_HAT``), ``c_r`` (measured C_R); ``g_depth`` is the table's
+    ``OG/d`` times the draught, the depth of the roll axis below the waterline [m] (``og``, the same array, is its
+    old name, kept for one release).
 
     ``bilge_radius``: ``{model: R [m]}`` replacing the table's bilge radius of those cylinders (e.g.
     ``{"B": 0.015}``, what cylinder B's sigma implies), to see how much a fit rests on one entry."""
@@ -50,12 +52,13 @@ def read_cylinders(path, bilge_radius: dict | None = None) -> dict[str, np.ndarr
         r_b = np.where(model == name, float(value), r_b)
     return {"model": model, "phi_a": f("phi_a"), "omega_hat": f("omega_hat"),
             "beam": beam, "draught": d, "length": f("L_pp"), "volume": f("Disp"), "sigma": sigma,
-            "og": f("OG/d") * d, "bilge_radius": r_b, "measured": f("B_E0_HAT"), "c_r": f("C_r")}
+            "g_depth": f("OG/d") * d, "og": f("OG/d") * d, "bilge_radius": r_b, "measured": f("B_E0_HAT"),
+            "c_r": f("C_r")}
 
 
 def predicted_hat(cyl: dict, variant: EddyVariant = IKEDA_1978) -> np.ndarray:
     """``B_E0_hat`` predicted for each cylinder."""
-    c_r = eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"], cyl["og"], variant)
+    c_r = eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"], cyl["g_depth"], variant)
     return (4.0 / (3.0 * math.pi) * cyl["length"] * cyl["draught"] ** 4 * cyl["omega_hat"] * cyl["phi_a"] * c_r
             / (cyl["volume"] * cyl["beam"] ** 2))
 
@@ -92,7 +95,7 @@ def implied_bilge_radius(cyl: dict) -> dict[str, np.ndarray]:
 
 def rms_log_error(cyl: dict, variant: EddyVariant) -> float:
     """rms of ``log(C_R predicted / C_R measured)`` over the cylinders: what :func:`fit_cylinder_variant` minimises."""
-    c_r = eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"], cyl["og"], variant)
+    c_r = eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"], cyl["g_depth"], variant)
     return float(np.sqrt(np.mean(np.log(c_r / cyl["c_r"]) ** 2)))
 
 
@@ -120,7 +123,8 @@ def fit_cylinder_variant(path, exponent: float | None = 2.0, bilge_radius: dict 
 
     def residual(q):
         v = variant(q)
-        return np.log(eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"], cyl["og"], v)
+        return np.log(eddy_coefficient(cyl["beam"], cyl["draught"], cyl["sigma"], cyl["bilge_radius"],
+                                       cyl["g_depth"], v)
                       / cyl["c_r"])
 
     if exponent is None:

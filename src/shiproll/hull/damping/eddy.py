@@ -3,16 +3,17 @@
 Per unit length the equivalent linear eddy damping is ``B_E0' = (4 / (3 pi)) rho d^4 omega phi_a C_R`` with
 (Ikeda 1978; Himeno 1981, eqs. 26-33)::
 
-    C_R = (r_max / d)^2 [(1 - f1 R/d)(1 - OG/d - f1 R/d) + f2 (H0 - f1 R/d)^2] C_P
+    C_R = (r_max / d)^2 [(1 - f1 R/d)(1 - g_depth/d - f1 R/d) + f2 (H0 - f1 R/d)^2] C_P
     C_P = (0.87 exp(-gamma) - 4 exp(-0.187 gamma) + 3) / 2
-    gamma = sqrt(pi) f3 (r_max + 2 M / H sqrt(A^2 + B^2)) / (2 d (1 - OG/d) sqrt(H0' sigma'))
+    gamma = sqrt(pi) f3 (r_max + 2 M / H sqrt(A^2 + B^2)) / (2 d (1 - g_depth/d) sqrt(H0' sigma'))
     f1 = (1 + tanh(20 (sigma - 0.7))) / 2
     f2 = (1 - cos(pi sigma)) / 2 - 1.5 (1 - exp(-5 (1 - sigma))) sin(pi sigma)^2
     f3 = 1 + 4 exp(-1.65e5 (1 - sigma)^2)
 
-``OG`` is the depth of the roll axis G below the waterline (positive downward). ``r_max``, ``M``, ``A``, ``B`` and
-``H`` belong to the Lewis form of the part of the section below G: ``H0' = H0 / (1 - OG/d)``,
-``sigma' = (sigma - OG/d) / (1 - OG/d)``, its mapping centred at G. ``gamma`` is the ratio of the largest
+``g_depth = d - KG`` is the depth of the roll axis G below the waterline (positive downward; ``-OG`` with
+``OG = KG - d`` as :mod:`shiproll.constants` defines it). ``r_max``, ``M``, ``A``, ``B`` and
+``H`` belong to the Lewis form of the part of the section below G: ``H0' = H0 / (1 - g_depth/d)``,
+``sigma' = (sigma - g_depth/d) / (1 - g_depth/d)``, its mapping centred at G. ``gamma`` is the ratio of the largest
 velocity on the contour (rotation plus the relative flow) to the mean velocity. The relative-flow term
 ``2 M / H sqrt(A^2 + B^2)`` is the speed of the potential flow that the Lewis form, rotating about the origin of its
 mapping, induces on its contour (:func:`lewis_flow_speed`, tested against the complex potential): the form must
@@ -32,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..sections import lewis_points
-from .sections import Sections, bilge_radius, lewis_coefficients
+from .sections import Sections, bilge_radius, g_depth_given, lewis_coefficients
 
 
 def _lewis_extreme(a1, a3, scale):
@@ -98,7 +99,7 @@ class EddyVariant:
 IKEDA_1978 = EddyVariant()
 
 
-def eddy_coefficient(beam, draught, sigma, bilge_r, og, variant: EddyVariant = IKEDA_1978):
+def eddy_coefficient(beam, draught, sigma, bilge_r, g_depth=None, variant: EddyVariant = IKEDA_1978, *, og=None):
     """Ikeda's eddy-making coefficient ``C_R`` of sections (arrays or scalars).
 
     Parameters
@@ -109,16 +110,18 @@ def eddy_coefficient(beam, draught, sigma, bilge_r, og, variant: EddyVariant = I
         Area coefficient ``area / (beam draught)``.
     bilge_r : array_like
         Bilge radius [m].
-    og : float or array_like
-        Depth of the roll axis below the waterline [m] (negative: G above the waterline).
+    g_depth : float or array_like
+        Depth of the roll axis below the waterline ``d - KG`` [m] (negative: G above the waterline).
     variant : EddyVariant
         The form of the sharpness factor ``f3`` (default Ikeda's).
+    og : float or array_like, optional
+        The old name of ``g_depth``, deprecated (it warns).
 
     Returns
     -------
     numpy.ndarray
         ``C_R`` [-]; 0 for a section whose keel is above (or within 5 % of its draught of) the roll axis, or whose
-        area coefficient is at most ``OG/d`` (no area below G when counted wall sided above it).
+        area coefficient is at most ``g_depth/d`` (no area below G when counted wall sided above it).
 
     Examples
     --------
@@ -129,9 +132,10 @@ def eddy_coefficient(beam, draught, sigma, bilge_r, og, variant: EddyVariant = I
     d = np.atleast_1d(np.asarray(draught, dtype=float))
     sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
     r_b = np.broadcast_to(np.asarray(bilge_r, dtype=float), b.shape)
-    ogd = np.broadcast_to(np.asarray(og, dtype=float), b.shape) / d
+    g_depth = g_depth_given(g_depth, og, "eddy_coefficient")
+    ogd = np.broadcast_to(np.asarray(g_depth, dtype=float), b.shape) / d
     # a section whose keel lies above the roll axis (a shallow stern overhang) has no bilge below G, nor has one
-    # whose area, counted wall sided above G, leaves nothing below it (sigma <= OG/d: a shallow V just below G):
+    # whose area, counted wall sided above G, leaves nothing below it (sigma <= g_depth/d: a shallow V just below G):
     # Ikeda's construction does not apply there and its eddy damping is taken as zero
     below = (ogd < 0.95) & (sigma > ogd)
     ogd = np.where(below, ogd, 0.0)
@@ -162,15 +166,18 @@ def eddy_speed_factor(omega, speed, length):
     return k * k / (1.0 + k * k)
 
 
-def eddy_damping(sections: Sections, omega, phi_a, *, og, speed=0.0, rho=1025.0, variant=IKEDA_1978):
+def eddy_damping(sections: Sections, omega, phi_a, *, g_depth=None, speed=0.0, rho=1025.0, variant=IKEDA_1978,
+                 og=None):
     """Equivalent linear eddy-making roll damping ``B_E`` [N m s] of the whole hull at amplitudes ``phi_a``.
 
     ``variant`` selects the eddy coefficient (Ikeda's, or one fitted to Ikeda's 16 measured cylinders, see
-    :mod:`shiproll.hull.damping.cylinders`).
+    :mod:`shiproll.hull.damping.cylinders`); ``g_depth`` is the depth of G below the waterline ``d - KG`` [m],
+    ``og`` its old name, deprecated (it warns).
     """
+    g_depth = g_depth_given(g_depth, og, "eddy_damping")
     phi_a = np.atleast_1d(np.asarray(phi_a, dtype=float))
-    c_r = eddy_coefficient(sections.beam, sections.draught, sections.area_coefficient, bilge_radius(sections), og,
-                           variant)
+    c_r = eddy_coefficient(sections.beam, sections.draught, sections.area_coefficient, bilge_radius(sections),
+                           g_depth, variant)
     per_length_per_phi = 4.0 / (3.0 * math.pi) * rho * sections.draught ** 4 * omega * c_r
     b0 = sections.integrate(per_length_per_phi)
     return b0 * phi_a * eddy_speed_factor(omega, speed, sections.length)

@@ -131,27 +131,27 @@ def ikeda(hull, omega, phi_a, *, kg, speed=0.0, bilge_keels=None, wave_damping=N
     keels = as_bilge_keels(bilge_keels)
     d_max = float(sec.draught.max())
     kg = positive_float("kg", kg)  # G above the keel
-    og = d_max - kg  # depth of G below the waterline, positive downward
+    g_depth = d_max - kg  # depth of G below the waterline, -OG (OG = KG - d as shiproll.constants defines it)
     b_max = float(sec.beam.max())
     comps = {
-        "friction": friction_damping(sec, omega, phi, og=og, speed=speed, rho=rho, nu=nu),
-        "eddy": eddy_damping(sec, omega, phi, og=og, speed=speed, rho=rho, variant=eddy_variant),
-        "lift": lift_damping(sec, omega, phi, og=og, speed=speed, rho=rho),
+        "friction": friction_damping(sec, omega, phi, g_depth=g_depth, speed=speed, rho=rho, nu=nu),
+        "eddy": eddy_damping(sec, omega, phi, g_depth=g_depth, speed=speed, rho=rho, variant=eddy_variant),
+        "lift": lift_damping(sec, omega, phi, g_depth=g_depth, speed=speed, rho=rho),
     }
-    bn, bs = bilge_keel_damping(sec, omega, phi, keels, og=og, rho=rho)
+    bn, bs = bilge_keel_damping(sec, omega, phi, keels, g_depth=g_depth, rho=rho)
     comps["bilge_keel"] = bn + bs
     factor = nondimensional_factor(sec.volume, b_max, rho, g)
     speed_factor = wave_speed_factor(omega, speed, d_max, g)
     if wave_damping is None and wave_estimate == "strip":
-        w0 = strip_wave_damping(sec, omega, og=og, rho=rho, g=g)
+        w0 = strip_wave_damping(sec, omega, g_depth=g_depth, rho=rho, g=g)
         source = "strip theory, 2D source method on each section (no BEM), zero speed"
     elif wave_damping is None and wave_estimate == "kawahara":
         c_b = sec.volume / (sec.length * b_max * d_max)
         c_m = float(sec.area_coefficient[np.argmax(sec.area)])
         omega_hat = omega * math.sqrt(b_max / (2.0 * g))
-        outside = _simp.check_ranges({"C_b": c_b, "B/d": b_max / d_max, "OG/d": og / d_max, "C_m": c_m,
+        outside = _simp.check_ranges({"C_b": c_b, "B/d": b_max / d_max, "OG/d": g_depth / d_max, "C_m": c_m,
                                       "omega_hat": omega_hat})
-        w0 = float(_simp.wave_hat(b_max / d_max, c_b, c_m, og / d_max, omega_hat)) / factor
+        w0 = float(_simp.wave_hat(b_max / d_max, c_b, c_m, g_depth / d_max, omega_hat)) / factor
         source = "Kawahara, Maekawa & Ikeda (2009) regression of Ikeda's strip-theory wave damping (no BEM)"
         if outside:
             source += "; outside its ranges: " + "; ".join(outside)
@@ -162,7 +162,7 @@ def ikeda(hull, omega, phi_a, *, kg, speed=0.0, bilge_keels=None, wave_damping=N
         source = "wave_damping given (BEM, zero speed)"
     comps["wave"] = np.full(phi.shape, w0 * speed_factor)
     attrs = {"method": "Ikeda component method", "eddy_variant": eddy_variant.name, "speed": float(speed),
-             "kg": float(kg), "OG_below_waterline": og, "wave_source": source,
+             "kg": float(kg), "OG_below_waterline": g_depth, "wave_source": source,
              "wave_speed_factor": speed_factor, "bilge_keel_normal": bn.tolist(), "bilge_keel_pressure": bs.tolist()}
     return damping_dataset(comps, phi, omega, factor=factor, attrs=attrs)
 
@@ -185,8 +185,8 @@ def ikeda_simplified(omega, phi_a, *, length, beam, draught, block_coefficient, 
     """
     phi = check_inputs(omega, phi_a, speed, length, g)
     keels = as_bilge_keels(bilge_keels)
-    og = draught - kg
-    bd, ogd = beam / draught, og / draught
+    g_depth = draught - kg  # depth of G below the waterline, -OG (OG = KG - d as shiproll.constants defines it)
+    bd, ogd = beam / draught, g_depth / draught
     omega_hat = omega * math.sqrt(beam / (2.0 * g))
     ranges = {"C_b": block_coefficient, "B/d": bd, "OG/d": ogd, "C_m": midship_coefficient,
               "omega_hat": omega_hat}
@@ -208,11 +208,11 @@ def ikeda_simplified(omega, phi_a, *, length, beam, draught, block_coefficient, 
     }
     sec = Sections(x=[0.0, length], beam=[beam, beam], draught=[draught, draught],
                    area=[cm * beam * draught] * 2, length=length)
-    lift = lift_damping(sec, omega, phi, og=og, speed=speed, rho=rho)
+    lift = lift_damping(sec, omega, phi, g_depth=g_depth, speed=speed, rho=rho)
     comps = {k: v / factor for k, v in hat.items()}
     comps["lift"] = lift
     attrs = {"method": "simplified Ikeda (Kawahara, Maekawa & Ikeda 2009)", "speed": float(speed), "kg": float(kg),
-             "OG_below_waterline": og, "outside_ranges": "; ".join(outside) if outside else "none"}
+             "OG_below_waterline": g_depth, "outside_ranges": "; ".join(outside) if outside else "none"}
     return damping_dataset(comps, phi, omega, factor=factor, attrs=attrs)
 
 

@@ -9,6 +9,7 @@ signatures to the ones the damping formulas are written in.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import replace
 from pathlib import Path
 
@@ -19,6 +20,25 @@ from ..sections import lewis_coefficients as _lewis_coefficients
 from ..sections import section_contour as _section_contour
 
 __all__ = ["Sections", "as_sections", "bilge_radius", "lewis_coefficients", "read_sections", "section_contour"]
+
+
+def g_depth_given(g_depth, og, where: str):
+    """The depth of G below the waterline ``d - KG`` [m] from ``g_depth=``, or from ``og=``, its old name.
+
+    Examples
+    --------
+    >>> g_depth_given(0.3, None, "eddy_damping")
+    0.3
+    """
+    if og is not None:
+        if g_depth is not None:
+            raise TypeError(f"give {where} g_depth= only (og= is its old name)")
+        warnings.warn(f"{where}(og=) is now g_depth=, the depth of G below the waterline (d - KG, that is -OG with "
+                      "OG = KG - d as shiproll.constants defines it)", DeprecationWarning, stacklevel=3)
+        return og
+    if g_depth is None:
+        raise TypeError(f"{where} needs g_depth= [m], the depth of G below the waterline (d - KG)")
+    return g_depth
 
 
 def bilge_radius(sections: Sections) -> np.ndarray:

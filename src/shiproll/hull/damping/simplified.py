@@ -8,7 +8,9 @@ the published ranges, outside which a :class:`UserWarning` is raised::
     0.5 <= C_b <= 0.85,  2.5 <= B/d <= 4.5,  -1.5 <= OG/d <= 0.2,  0.9 <= C_m <= 0.99,
     0.01 <= b_BK/B <= 0.06,  0.05 <= l_BK/L <= 0.4,  omega_hat <= 1.0
 
-``OG`` is the depth of G below the waterline (``d - KG``). Forward speed is added as in the full method: the
+``OG/d`` in the ranges and the fits is the paper's, measured downward: the depth of G below the waterline over
+the draught, ``(d - KG) / d``, that is ``-OG / d`` with ``OG = KG - d`` as :mod:`shiproll.constants` defines it.
+Forward speed is added as in the full method: the
 hull lift term and the speed corrections of friction, eddy and wave.
 """
 

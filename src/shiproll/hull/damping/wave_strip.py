@@ -25,7 +25,7 @@ import math
 import numpy as np
 from scipy.special import exp1
 
-from .sections import Sections, bilge_radius, section_contour
+from .sections import Sections, bilge_radius, g_depth_given, section_contour
 from ...constants import G
 
 _GAUSS_T, _GAUSS_W = np.polynomial.legendre.leggauss(6)
@@ -99,25 +99,28 @@ def roll_mode(z_g):
     return lambda xm, zm, nx, nz: xm * nz - (zm - z_g) * nx
 
 
-def strip_wave_damping(sections: Sections, omega, *, og, rho=1025.0, g=G, n=32, return_sections=False):
+def strip_wave_damping(sections: Sections, omega, *, g_depth=None, rho=1025.0, g=G, n=32, return_sections=False,
+                       og=None):
     """Zero-speed wave roll damping ``B44_W`` [N m s] about G by strip theory over the sections.
 
-    ``og`` is the depth of G below the waterline [m]; ``n`` panels per side of each section (32 panels
-    per side change the KVLCC2 result by under 1 % from 80).
+    ``g_depth`` is the depth of G below the waterline ``d - KG`` [m] (``og`` its old name, deprecated: it
+    warns); ``n`` panels per side of each section (32 panels per side change the KVLCC2 result by under 1 %
+    from 80).
 
     Examples
     --------
     >>> import numpy as np
     >>> from shiproll.hull.damping import Sections
     >>> s = Sections(x=[0.0, 10.0], beam=[2.0, 2.0], draught=[0.8, 0.8], area=[1.5, 1.5])
-    >>> strip_wave_damping(s, 3.0, og=0.0) > 0
+    >>> strip_wave_damping(s, 3.0, g_depth=0.0) > 0
     True
     """
+    g_depth = g_depth_given(g_depth, og, "strip_wave_damping")
     r_b = bilge_radius(sections)
     per, check = [], []
     for b, d, area, r in zip(sections.beam, sections.draught, sections.area, r_b):
         x, z = section_contour(b, d, area, r, n=n)
-        _, bw, bf = radiation_2d(x, z, omega, roll_mode(-og), rho=rho, g=g)
+        _, bw, bf = radiation_2d(x, z, omega, roll_mode(-g_depth), rho=rho, g=g)
         per.append(bw)
         check.append(bf)
     per, check = np.asarray(per), np.asarray(check)
