@@ -31,7 +31,10 @@ class ScatterDiagram:
         Probability of each sea state [1], >= 0, summing to 1 (within 1e-6). Occurrence counts
         (per 1000, say) must be divided by their total first.
     spectrum : {"jonswap", "pm"}
+        Spectrum of every sea state of the diagram; default "pm" (Pierson-Moskowitz), unlike
+        :class:`~shiproll.seaway.SeaState`, whose default is "jonswap": give ``spectrum=`` to either to match them.
     gamma : float
+        JONSWAP peak enhancement [1] (ignored for "pm").
 
     Examples
     --------

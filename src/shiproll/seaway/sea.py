@@ -44,6 +44,7 @@ class SeaState:
         Mean zero-crossing period ``2 pi sqrt(m0 / m2)`` of the full spectrum [s]; converted to ``tp``
         by the spectrum's shape (Pierson-Moskowitz: ``Tp = 1.408 Tz``).
     spectrum : {"jonswap", "pm"}
+        Spectrum shape; default "jonswap" (a :class:`~shiproll.seaway.ScatterDiagram` defaults to "pm").
     gamma : float
         JONSWAP peak enhancement [1], >= 1 (ignored for "pm").
 
