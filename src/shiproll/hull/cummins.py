@@ -183,3 +183,108 @@ def _roll_frequency(model, omegas, A):
             return w_new
         w = w_new
     return w
+
+
+def cummins_section(short, long, *, kg, kxx, mass=None, free=BEAM_SEA_DOFS, omegas, water_depth=math.inf,
+                    springs=None, dampers=None, damping="ikeda", damping_frequency=None, roll_amplitude=(0.05, 0.35),
+                    tol=None, max_order=None, fit_inf=True, rho=1025.0, g=G, nu=1.14e-6, lid=False, cache=True,
+                    cache_dir=None, n_threads=None, progress=True):
+    """The coupled time-domain model of a 2-D section per unit length, from two prisms of it.
+
+    Capytaine solves both prisms (``short`` and ``long``, the same section at two lengths); the difference over the
+    length added is the section's (:func:`shiproll.hull.seakeeping.per_unit_length`: the ends cancel), for
+    ``A(w)``, ``B(w)``, the wave excitation and ``A_inf`` alike. The memory is fitted to the coefficients per unit
+    length (:meth:`shiproll.coupled.Memory.fit`); stiffness, GZ curve, displacement and Ikeda's viscous roll damping
+    are the section's, per metre. A section spanning a flume (a 2-D experiment) is modelled this way.
+
+    Parameters
+    ----------
+    short, long : Hull
+        Prisms of the section, ``long`` the longer [m].
+    kg, kxx : float
+        Height of G above the keel and the dry roll radius of gyration about G [m].
+    mass : array_like, optional
+        Rigid-body mass matrix per unit length over ``free`` [kg/m, kg m/m, kg m^2/m] (a model's own mass, extra
+        mass moving in one dof); default the section's displacement with ``kxx``.
+    free : sequence of str
+        The free dofs (default sway, heave and roll).
+    omegas : array_like
+        BEM frequencies [rad/s] for the memory and the wave excitation.
+    water_depth : float
+        [m]; ``inf`` for deep water (``A_inf`` is taken in deep water).
+    springs, dampers : dict or matrix, optional
+        Linear springs [N/m/m, N m/rad/m] and dampers [N s/m/m, N m s/m] per unit length on the free dofs.
+    damping : {"ikeda", "none"}
+        Ikeda's viscous roll damping of the section (friction and eddy making, no wave part: the memory carries
+        it), ``B1`` and ``B2`` fitted over ``roll_amplitude`` [rad] at ``damping_frequency`` [rad/s] (default the
+        natural roll frequency), or potential flow alone.
+    tol, max_order, fit_inf, rho, g, nu, lid, cache, cache_dir, n_threads, progress
+        As in :func:`cummins_model`.
+
+    Returns
+    -------
+    shiproll.coupled.CoupledModel
+        Per unit length, with ``excitation`` (per unit wave amplitude and length).
+
+    Examples
+    --------
+    A rectangle 4 m wide, 1 m deep, from prisms 4 m and 8 m long (a coarse mesh, 14 frequencies):
+
+    >>> import numpy as np
+    >>> from shiproll.hull import Hull
+    >>> from shiproll.hull.cummins import cummins_section
+    >>> a, b = (Hull.box(L, 4.0, 3.0, draught=1.0, n=(int(L), 4, 3)) for L in (4.0, 8.0))
+    >>> m = cummins_section(a, b, kg=1.0, kxx=1.6, omegas=np.linspace(0.3, 3.0, 14), cache=False, progress=False)
+    >>> m.dofs, round(m.displacement, 1), round(m.natural_roll_frequency, 3)     # kg/m, rad/s
+    (('sway', 'heave', 'roll'), 4100.0, 1.533)
+    """
+    from dataclasses import replace
+
+    from ..coupled import CoupledModel, Memory
+    from ..coupled.memory import DEFAULT_MAX_ORDER, DEFAULT_TOLERANCE
+    from ..model import GZCurve
+    from .rollmodel import gz_angles, ikeda_damping
+    from .seakeeping import per_unit_length
+
+    if damping not in ("ikeda", "none"):
+        raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
+    free = check_dofs(free, "free")
+    if "roll" not in free:
+        raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
+    kg = positive_float("kg", kg)
+    l1, l2 = float(short.length), float(long.length)
+    if not l2 > l1:
+        raise ValueError(f"the long prism ({l2:g} m) must be longer than the short one ({l1:g} m)")
+    omegas = np.sort(np.asarray(omegas, float))
+    common = dict(kg=kg, dofs=free, lid=lid, rho=rho, g=g, water_depth=water_depth, cache=cache, cache_dir=cache_dir,
+                  n_threads=n_threads, progress=progress)
+    hydro = per_unit_length(hydrodynamics(short, omegas, **common), hydrodynamics(long, omegas, **common), l1, l2)
+    inf = [infinite_frequency_added_mass(h, kg=kg, dofs=free, lid=lid, rho=rho, g=g, omega_max=float(omegas.max()))
+           for h in (short, long)]
+    a_inf = (inf[1] - inf[0]) / (l2 - l1)
+    hyd = short.hydrostatics(kg=kg, rho=rho, g=g)
+    displacement = float(hyd.displacement) / l1
+    M = (mass_matrix(displacement, kxx=kxx, dofs=free).values if mass is None
+         else _matrix(mass, free, "mass"))
+    C = hydrostatic_stiffness(short, kg=kg, rho=rho, g=g, dofs=free).values / l1 + _matrix(springs, free, "springs")
+    D = _matrix(dampers, free, "dampers")
+    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
+    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
+    memory = Memory.fit(omegas, A, B, a_inf, free, tol=DEFAULT_TOLERANCE if tol is None else tol,
+                        max_order=DEFAULT_MAX_ORDER if max_order is None else max_order, estimate_inf=bool(fit_inf))
+    gzt = short.gz_table(gz_angles(), kg=kg, rho=rho)
+    ang, gzv = gzt.heel_angle.values, gzt.gz.values.copy()
+    gzv[0] = 0.0
+    model = CoupledModel(free, mass=M, added_mass=a_inf + memory.correction, stiffness=C, displacement=displacement,
+                         damping=D, memory=memory, gz=GZCurve(ang, gzv), excitation=hydro.excitation_force, g=g,
+                         name=f"{short.name} per unit length")
+    if damping == "ikeda":
+        w = _roll_frequency(model, omegas, A) if damping_frequency is None else positive_float(
+            "damping_frequency", damping_frequency)
+        amp = np.linspace(*roll_amplitude, 8) if np.size(roll_amplitude) == 2 else np.atleast_1d(roll_amplitude)
+        _, b1, b2 = ikeda_damping(short, w, amp, 0.0, speed=0.0, kg=kg, rho=rho, nu=nu, g=g)
+        D = D.copy()
+        D[free.index("roll"), free.index("roll")] += b1 / l1
+        model = replace(model, damping=D, roll_quadratic_damping=b2 / l1)
+    return model
