@@ -73,11 +73,11 @@ STEADY_PERIODS = 150           # periods simulated for a steady RAO; the last 20
 
 
 # ---------------------------------------------------------------------------------------------- the model
-def section_model(case, omegas=OMEGAS, *, n_girth=N_GIRTH, lengths=LENGTHS, damping_frequency=None, cache_dir=None,
-                  n_threads=None, progress=True):
+def section_model(case, omegas=OMEGAS, *, n_girth=N_GIRTH, lengths=LENGTHS, dx=ex.DX, damping_frequency=None,
+                  cache_dir=None, n_threads=None, progress=True):
     """The coupled model per unit length of one case ("B": sway on springs; "sway fixed": sway held)."""
     M, _, _, _ = ex.loading()
-    prisms = [ex.prism(L, n_girth, ex.DX) for L in lengths]
+    prisms = [ex.prism(L, n_girth, dx) for L in lengths]
     s = ex.SCENARIOS["B"]
     model = cummins_section(*prisms, kg=ex.KG, kxx=ex.KXX, mass=M, omegas=omegas, water_depth=ex.WATER_DEPTH,
                             springs=s["springs"], dampers=s["dampers"], damping_frequency=damping_frequency,
@@ -155,14 +155,12 @@ def separate(t, records, positions, *, g=ex.G, water_depth=ex.WATER_DEPTH, taper
     xs = np.asarray(positions, float)
     k = np.zeros_like(w)
     k[1:] = wavenumber(w[1:], g, water_depth)[0]
-    a_i = np.zeros(w.size, complex)
-    a_r = np.zeros(w.size, complex)
-    cond = np.full(w.size, np.inf)
-    for j in range(1, w.size):
-        E = np.column_stack([np.exp(1j * k[j] * xs), np.exp(-1j * k[j] * xs)])
-        sol, *_ = np.linalg.lstsq(E, Z[:, j], rcond=None)
-        a_i[j], a_r[j] = sol
-        cond[j] = np.linalg.cond(E)
+    kx = np.multiply.outer(k, xs)                              # (omega, probe)
+    E = np.stack([np.exp(1j * kx), np.exp(-1j * kx)], axis=-1)  # (omega, probe, 2)
+    sol = np.einsum("wij,jw->wi", np.linalg.pinv(E[1:]), Z[:, 1:])
+    a_i = np.concatenate([[0.0], sol[:, 0]])
+    a_r = np.concatenate([[0.0], sol[:, 1]])
+    cond = np.concatenate([[np.inf], np.linalg.cond(E[1:])])
     return w, a_i, a_r, cond
 
 
@@ -294,3 +292,114 @@ def steady_comparison(models, rows=None):
         out.append(dict(r, td_rao=rao, td_ratio=rao / r["rao"], td_phase=phase, td_phase_error=ex.wrap(phase - r["phase"]),
                         td_drift=abs(amp / before - 1)))
     return out
+
+
+# ---------------------------------------------------------------------------------------------- report
+def models(**model_kw):
+    """Both cases' models: ``{"B": sway on springs, "sway fixed": sway held}`` (one BEM, one memory fit)."""
+    b = section_model("B", **model_kw)
+    return {"B": b, "sway fixed": b.held("sway")}
+
+
+def report(cases, runs=RESONANCE_RUNS, *, n_girth=N_GIRTH, lengths=LENGTHS, cache_dir=None):
+    """The printed comparison (what ``docs/validation.md`` shows) and the results behind it."""
+    lines = []
+    b = cases["B"]
+    rep = b.memory.report()
+    lines.append(f"memory: {b.memory.order} states; fit error per kernel (" + ", ".join(
+        f"{p} {e:.3f}" for p, e in zip(rep.pair.values, rep.memory_fit_error.values)) + ")")
+    lines.append(f"natural roll frequency (A_inf, no memory): B {b.natural_roll_frequency:.4f} rad/s, sway fixed "
+                 f"{cases['sway fixed'].natural_roll_frequency:.4f} rad/s")
+    lines.append("")
+    lines.append("| run | case | omega | cycles | camera p-p, first / last | model / camera per cycle | "
+                 "model / accelerometers per cycle | phase model - accelerometers [deg] | note |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    flags = table()
+    resonance = []
+    for run in runs:
+        r = resonance_run(run, model=cases["B" if run.startswith("3") else "sway fixed"])
+        resonance.append(r)
+        rc, ra = r["ptp_model"] / r["ptp_camera"], r["ptp_model"] / r["ptp_acc"]
+        ph = np.degrees(r["phase_model_minus_acc"])
+        note = "camera clock offset" if "camera_time_base_offset" in flags[run]["flags"] else ""
+        lines.append(f"| {run} | {r['case']} | {r['omega']:.3f} | {rc.size} | {r['ptp_camera'][0]:.3f} / "
+                     f"{r['ptp_camera'][-1]:.3f} | {rc.min():.3f}-{rc.max():.3f} | {ra.min():.3f}-{ra.max():.3f} | "
+                     f"{ph.min():+.1f} to {ph.max():+.1f} | {note} |")
+    lines.append("")
+    steady = steady_comparison(cases)
+    hydro = ex.coefficients(OMEGAS, n_girth=n_girth, lengths=lengths, cache_dir=cache_dir, progress=False)
+    M, C, visc, _ = ex.loading()
+    fd = {r["file"]: r for r in ex.comparison(hydro, M, C, visc, [r for r in steady])}
+    lines.append("| case | run | omega | H | measured | time domain | ratio | frequency domain | phase meas. | "
+                 "phase time domain | diff. |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in steady:
+        r["fd_rao"] = fd[r["file"]]["predicted"]
+        lines.append(f"| {r['case']} | {r['file'][:-4]} | {r['omega']:.3f} | {r['wave_height']:.3f} | {r['rao']:.3f} | "
+                     f"{r['td_rao']:.3f} | {r['td_ratio']:.3f} | {r['fd_rao']:.3f} | {math.degrees(r['phase']):.1f} | "
+                     f"{math.degrees(r['td_phase']):.1f} | {math.degrees(r['td_phase_error']):+.1f} |")
+    return "\n".join(lines), resonance, steady
+
+
+def figure(resonance, path, shown=("3031_2", "6041_1")):
+    """The figure of ``docs/validation.md``: two runs' roll against time, and every run's peak-to-peak per cycle."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(10.5, 6.4), constrained_layout=True)
+    by_run = {r["run"]: r for r in resonance}
+    for ax, run in zip(axes[0], shown):
+        r = by_run[run]
+        t = r["t"]
+        sel = t >= r["front"] - 2.0
+        ax.axvspan(*r["window"], color="0.9", label="reflection-free window")
+        ax.plot(t[sel], np.degrees(r["roll_camera"][sel]), color="C0", lw=1.0, label="measured (camera)")
+        ax.plot(t[sel], np.degrees(r["roll_acc"][sel]), color="C0", lw=0.8, ls=":", label="measured (accelerometers)")
+        ax.plot(t[sel], np.degrees(r["roll_model"][sel]), color="C3", lw=1.0, label="Cummins model")
+        ax2 = ax.twinx()
+        ax2.plot(t[sel], 1000 * r["wave"][sel], color="0.5", lw=0.6)
+        ax2.set_ylabel("incident wave at the model [mm]", color="0.4")
+        ax2.set_ylim(-60, 60)
+        ax.set_ylim(-20, 20)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("roll [deg]")
+        ax.set_title(f"{run} ({r['case']}, {r['omega']:.3f} rad/s)", fontsize=10)
+    axes[0, 0].legend(loc="lower left", fontsize=7, ncol=2)
+    for ax, case in zip(axes[1], ("B", "sway fixed")):
+        for j, r in enumerate(x for x in resonance if x["case"] == case):
+            n = np.arange(1, r["ptp_model"].size + 1)
+            color = f"C{j}"
+            ax.plot(n, np.degrees(r["ptp_model"]), color=color, lw=1.2, label=f"{r['run']} model")
+            ax.plot(n, np.degrees(r["ptp_camera"]), "o", color=color, ms=4, label=f"{r['run']} camera")
+            ax.plot(n, np.degrees(r["ptp_acc"]), "s", mfc="none", color=color, ms=4)
+        ax.set_xlabel("cycle in the reflection-free window")
+        ax.set_ylabel("roll peak to peak [deg]")
+        ax.set_title(f"{case}: model (lines), camera (dots), accelerometers (squares)", fontsize=10)
+        ax.legend(fontsize=7, ncol=2)
+    fig.suptitle("NTNU 2-D section near roll resonance: Cummins model driven by the measured incident wave")
+    fig.savefig(path, dpi=72)
+    plt.close(fig)
+    return path
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n-girth", type=int, default=N_GIRTH, help="panels per half-section below the waterline")
+    parser.add_argument("--plot", type=Path, default=None, help="write the figure here (PNG)")
+    args = parser.parse_args(argv)
+    lengths = LENGTHS
+    cases = models(n_girth=args.n_girth, lengths=lengths)
+    text, resonance, _ = report(cases, n_girth=args.n_girth, lengths=lengths)
+    print(f"NTNU 2-D section, Cummins' equations per unit length: prisms {lengths[0]:g} m and {lengths[1]:g} m, "
+          f"{args.n_girth} panels a half-section, {len(OMEGAS)} frequencies {OMEGAS[0]:g}-{OMEGAS[-1]:g} rad/s, "
+          f"water depth {ex.WATER_DEPTH} m")
+    print(text)
+    if args.plot is not None:
+        print(f"figure written to {figure(resonance, args.plot)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
