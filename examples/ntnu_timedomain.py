@@ -69,6 +69,9 @@ OMEGAS = tuple(np.unique(np.round(np.concatenate([np.linspace(0.8, 9.0, 42),
 N_GIRTH, LENGTHS = 16, (1.0, 4.0)
 ROLL_AMPLITUDES = (0.01, 0.3)  # [rad], the range Ikeda's damping is split into B1 and B2 over
 RESONANCE_RUNS = ("3031_2", "3041_2", "3061_1", "3061_2", "6041_1", "6041_2", "6061_1")
+#: the memory's fit: the order of each kernel rises until its error is at most this (of the kernel's peak); the
+#: package's default 0.02 leaves the steady roll up to 1.8 % off the frequency domain's on this section
+MEMORY_TOL, MEMORY_MAX_ORDER = 0.005, 20
 STEADY_PERIODS = 150           # periods simulated for a steady RAO; the last 20 are fitted
 
 
@@ -81,7 +84,8 @@ def section_model(case, omegas=OMEGAS, *, n_girth=N_GIRTH, lengths=LENGTHS, dx=e
     s = ex.SCENARIOS["B"]
     model = cummins_section(*prisms, kg=ex.KG, kxx=ex.KXX, mass=M, omegas=omegas, water_depth=ex.WATER_DEPTH,
                             springs=s["springs"], dampers=s["dampers"], damping_frequency=damping_frequency,
-                            roll_amplitude=ROLL_AMPLITUDES, rho=ex.RHO, g=ex.G, nu=ex.NU, lid=False,
+                            roll_amplitude=ROLL_AMPLITUDES, tol=MEMORY_TOL, max_order=MEMORY_MAX_ORDER, rho=ex.RHO,
+                            g=ex.G, nu=ex.NU, lid=False,
                             cache_dir=cache_dir, n_threads=n_threads, progress=progress)
     return model.held("sway") if case == "sway fixed" else model
 
@@ -387,9 +391,10 @@ def figure(resonance, path, shown=("3031_2", "6041_1")):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n-girth", type=int, default=N_GIRTH, help="panels per half-section below the waterline")
+    parser.add_argument("--lengths", type=float, nargs=2, default=LENGTHS, help="the two prisms' lengths [m]")
     parser.add_argument("--plot", type=Path, default=None, help="write the figure here (PNG)")
     args = parser.parse_args(argv)
-    lengths = LENGTHS
+    lengths = tuple(args.lengths)
     cases = models(n_girth=args.n_girth, lengths=lengths)
     text, resonance, _ = report(cases, n_girth=args.n_girth, lengths=lengths)
     print(f"NTNU 2-D section, Cummins' equations per unit length: prisms {lengths[0]:g} m and {lengths[1]:g} m, "

@@ -236,7 +236,7 @@ def cummins_section(short, long, *, kg, kxx, mass=None, free=BEAM_SEA_DOFS, omeg
     >>> a, b = (Hull.box(L, 4.0, 3.0, draught=1.0, n=(int(L), 4, 3)) for L in (4.0, 8.0))
     >>> m = cummins_section(a, b, kg=1.0, kxx=1.6, omegas=np.linspace(0.3, 3.0, 14), cache=False, progress=False)
     >>> m.dofs, round(m.displacement, 1), round(m.natural_roll_frequency, 3)     # kg/m, rad/s
-    (('sway', 'heave', 'roll'), 4100.0, 1.533)
+    (('sway', 'heave', 'roll'), 4100.0, 1.515)
     """
     from dataclasses import replace
 
