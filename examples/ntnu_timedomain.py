@@ -293,7 +293,8 @@ def steady_comparison(models, rows=None):
         if r["transient"] or r["doubtful"]:
             continue
         rao, phase, amp, before = steady_rao(models[r["case"]], r["omega"], r["wave_amplitude"])
-        out.append(dict(r, td_rao=rao, td_ratio=rao / r["rao"], td_phase=phase, td_phase_error=ex.wrap(phase - r["phase"]),
+        out.append(dict(r, td_rao=rao, td_ratio=rao / r["rao"], td_phase=phase,
+                        td_phase_error=ex.wrap(phase - r["phase"]),
                         td_drift=abs(amp / before - 1)))
     return out
 

@@ -71,7 +71,8 @@ def test_every_run_near_resonance_is_in_the_transient_band(td, rows):
 
 def test_incident_wave_from_three_probes_is_the_tables(td, rows):
     """The separated incident wave at the model over the window: the amplitude of the data's table (its own
-    three-probe analysis) within 2 %, still water before the front, each probe's record within the band reproduced within 5 %."""
+    three-probe analysis) within 2 %, still water before the front, each probe's record within the band
+    reproduced within 5 %."""
     from shiproll.hull.bem import wavenumber
 
     for run in td.RESONANCE_RUNS:
