@@ -316,3 +316,175 @@ def test_bad_input_gets_one_sentence():
     with pytest.raises(ValueError, match="carries no wave excitation"):
         m.regular_wave(0.1, 1.0)
     assert isinstance(m.roll_moment(1.0, 1.0), HarmonicForces)
+    from shiproll.hull import Hull, cummins_model
+
+    box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(4, 2, 2))
+    with pytest.raises(ValueError, match=r"springs must be a \{dof: value\} dict or a 3 x 3 matrix over sway, heave, "
+                                         r"roll; got shape \(2, 2\)"):
+        cummins_model(box, kg=1.0, kxx=1.6, springs=np.eye(2), progress=False)
+    with pytest.raises(ValueError, match="the dof 'sway' is named twice"):
+        cummins_model(box, kg=1.0, kxx=1.6, free=("sway", "sway", "roll"), progress=False)
+
+
+def test_herm_sweep_of_a_coupled_model_equals_the_impedance_solution():
+    """The resonance tools on a coupled model: roll and sway fundamentals and the roll lag through 90 degrees."""
+    from shiproll.resonance import herm_sweep
+
+    m = sway_roll()
+    w = m.natural_roll_frequency * np.array([0.85, 1.0, 1.15])
+    ds = herm_sweep(m, w, 0.05, direction="up", capsize_angle=False)
+    assert ds.attrs["model"] == "coupled: sway roll"
+    for k, wk in enumerate(w):
+        f = m.roll_moment(0.05 * m.effective_roll_inertia, wk)
+        X = np.linalg.solve(-wk**2 * m.inertia - 1j * wk * m.damping + m.stiffness, f.amplitude[0])
+        assert float(ds.roll_amplitude[k]) == pytest.approx(abs(X[1]), rel=1e-5)
+        assert float(ds.sway_amplitude[k]) == pytest.approx(abs(X[0]), rel=1e-4)
+        # x = Re(X exp(-i w t)) lags the moment Re(F exp(-i w t)) by arg(X / F)
+        lag = math.degrees(np.angle(X[1] / f.amplitude[0, 1])) % 360
+        assert float(ds.phase_shift[k]) == pytest.approx(lag, abs=0.05)
+    assert float(ds.phase_shift[0]) < 90 < float(ds.phase_shift[2])
+    assert ds.sway_amplitude.attrs["units"] == "m"
+    with pytest.raises(ValueError, match="a coupled model meets waves on every dof"):
+        from shiproll.waves import TrueSlope
+
+        herm_sweep(m, w, 0.1, wave_moment=TrueSlope(1.0, 1.0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("free", [("sway", "heave", "roll", "yaw"), ("surge", "sway", "heave", "roll", "pitch", "yaw")])
+def test_linear_limit_in_oblique_waves_equals_the_frequency_domain_raos(tmp_path, free):
+    """Oblique waves (60 deg off the bow quarter): every free dof's steady amplitude and phase within 1 %."""
+    from shiproll.hull import Hull, cummins_model
+    from shiproll.hull.seakeeping import hydrodynamics, hydrostatic_stiffness, mass_matrix, solve_motions
+
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    box = Hull.box(10.0, 4.0, 3.0, draught=1.0, n=(10, 6, 4))
+    om = np.linspace(0.1, 3.6, 36)
+    heading = math.radians(120.0)
+    inertia = dict(kxx=1.6, kyy=2.9, kzz=3.0)
+    m = cummins_model(box, kg=1.0, free=free, omegas=om, heading=heading, damping="none", lid=True, cache_dir=tmp_path,
+                      progress=False, tol=0.003, max_order=20, **inertia)
+    hydro = hydrodynamics(box, om, kg=1.0, dofs=m.dofs, heading=heading, lid=True, cache_dir=tmp_path, progress=False)
+    r = m.roll_index
+    b_roll = np.zeros((len(free), len(free)))
+    b_roll[r, r] = 400.0
+    lin = replace(m, gz=None, damping=b_roll)
+    fd = solve_motions(hydro, mass_matrix(m.displacement, dofs=m.dofs, **inertia),
+                       hydrostatic_stiffness(box, kg=1.0, dofs=m.dofs), dampers={"roll": 400.0})
+    for w in (om[8], om[14]):
+        T = 2 * math.pi / w
+        t = np.linspace(290 * T, 300 * T, 1001)
+        res = simulate(lin, lin.regular_wave(1e-3, w, heading), t_span=(0.0, t[-1]), t_eval=t, rtol=1e-9, atol=1e-13,
+                       capsize_angle=False)
+        G = np.column_stack([np.ones_like(t), t, np.cos(w * t), np.sin(w * t)])   # surge, sway, yaw drift: a trend
+        co = np.linalg.lstsq(G, res.x.T, rcond=None)[0]
+        X = (co[2] + 1j * co[3]) / 1e-3
+        R = fd.rao.sel(omega=w, wave_heading=heading).values
+        big = np.abs(R) > 1e-3 * np.abs(R).max()          # dofs the wave moves at all
+        np.testing.assert_allclose(np.abs(X[big]), np.abs(R[big]), rtol=0.01)
+        assert np.abs(np.angle(X[big] / R[big])).max() < math.radians(1.0)
+
+
+# ------------------------------------------------------------------ the model as a file, and the coupled scenario
+def test_a_model_from_the_hull_travels_as_a_file(box_model, tmp_path):
+    """Matrices, memory (poles, residues), GZ and excitation written and read back: the same run, bit for bit."""
+    box, om, cache, m = box_model
+    back = CoupledModel.from_netcdf(m.to_netcdf(tmp_path / "box.nc"))
+    assert back.dofs == m.dofs and back.memory.order == m.memory.order
+    f0, f1 = m.regular_wave(0.05, 1.5), back.regular_wave(0.05, 1.5)
+    np.testing.assert_array_equal(f0.amplitude, f1.amplitude)
+    kw = dict(t_span=(0.0, 30.0), t_eval=np.linspace(0.0, 30.0, 301), capsize_angle=False)
+    np.testing.assert_array_equal(simulate(m, f0, **kw).x, simulate(back, f1, **kw).x)
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "box.nc", engine="h5netcdf") as ds:
+        assert all("units" in ds[v].attrs and "long_name" in ds[v].attrs for v in ds.data_vars)
+
+
+def test_shiproll_simulate_runs_a_coupled_scenario(tmp_path):
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+
+    sway_roll(friction_moment=5.0).to_netcdf(tmp_path / "sway_roll.nc")
+    (tmp_path / "herm.toml").write_text('''name = "sway and roll under a roll moment"
+[coupled]
+model = "sway_roll.nc"
+initial = { sway = 0.01 }
+[[coupled.roll_moment]]
+amplitude = 300.0
+omega = 2.0
+[barrier]
+angle_deg = -3
+restitution = 0.7
+[simulation]
+t_end = 30.0
+output_step = 0.05
+capsize_angle_deg = 80
+''')
+    out = tmp_path / "out"
+    res = CliRunner().invoke(app, ["simulate", str(tmp_path / "herm.toml"), "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    import json
+
+    import xarray as xr
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["dofs"] == "sway roll" and summary["impacts"] > 5 and summary["max_abs_sway"] > 0.0
+    assert (out / "motions.png").is_file()
+    with xr.open_dataset(out / "result.nc", engine="h5netcdf") as ds:
+        assert ds.sway.attrs["units"] == "m" and ds.roll_angle.attrs["units"] == "rad"
+        assert float(ds.sway[0]) == 0.01
+    (tmp_path / "bad.toml").write_text('[coupled]\nmodel = "sway_roll.nc"\n[model]\nomega_n = 1.0\n'
+                                       '[simulation]\nt_end = 1.0\n')
+    bad = CliRunner().invoke(app, ["simulate", str(tmp_path / "bad.toml"), "-o", str(out)])
+    assert bad.exit_code != 0 and "give exactly one of [model] (roll alone) and [coupled]" in bad.output
+
+
+@pytest.mark.slow
+def test_shiproll_hull_writes_the_coupled_model_and_its_scenario(tmp_path, monkeypatch):
+    """``shiproll hull --coupled``: the model file and a [coupled] scenario that shiproll simulate runs."""
+    import meshio
+    from typer.testing import CliRunner
+
+    from shiproll.cli import app
+    from shiproll.hull.generators import box_mesh
+    from shiproll.hull.mesh import triangulate
+
+    logging.getLogger("capytaine").setLevel(logging.ERROR)
+    monkeypatch.setenv("SHIPROLL_CACHE", str(tmp_path / "cache"))
+    v, f = box_mesh(10.0, 4.0, 3.0, (8, 4, 3))
+    mesh = tmp_path / "box.stl"
+    meshio.write_points_cells(str(mesh), v, [("triangle", triangulate(f, v))], binary=True)
+    out = tmp_path / "hull"
+    res = CliRunner().invoke(app, ["hull", str(mesh), "--draught", "1.0", "--kg", "1.0", "--kxx", "1.6", "--coupled",
+                                   "--no-refine", "--wave-amplitude", "0.02", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert "memory states" in res.output and (out / "coupled_model.nc").is_file()
+    m = CoupledModel.from_netcdf(out / "coupled_model.nc")
+    assert m.dofs == ("sway", "heave", "roll") and m.memory.order > 0
+    sim = CliRunner().invoke(app, ["simulate", str(out / "coupled.toml"), "-o", str(tmp_path / "run"), "--t-end",
+                                   "20"])
+    assert sim.exit_code == 0, sim.output
+
+
+@pytest.mark.slow
+def test_the_readme_kvlcc2_herm_figures():
+    """The README's KVLCC2 sweep (examples/kvlcc2_herm_coupled.py): peaks, the 90 deg crossing, sway and yaw."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "kvlcc2_herm_coupled.py"
+    spec = importlib.util.spec_from_file_location("kvlcc2_herm_coupled", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    cds, sds, _ = mod.sweep()
+    i, j = int(np.nanargmax(cds.roll_amplitude.values)), int(np.nanargmax(sds.roll_amplitude.values))
+    assert math.degrees(float(cds.roll_amplitude[i])) == pytest.approx(2.60, abs=0.005)
+    assert math.degrees(float(sds.roll_amplitude[j])) == pytest.approx(2.57, abs=0.005)
+    w = cds.omega.values
+    k = int(np.flatnonzero(cds.phase_shift.values > 90.0)[0])
+    assert w[k - 1] == pytest.approx(2.448, abs=5e-4) and w[k] == pytest.approx(2.461, abs=5e-4)
+    assert float(sds.phase_shift[k - 1]) > 90.0           # roll alone passes 90 deg just below
+    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.42, abs=0.005)
+    assert math.degrees(float(cds.yaw_amplitude[i])) == pytest.approx(0.028, abs=0.0005)

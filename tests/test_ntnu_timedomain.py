@@ -275,5 +275,7 @@ def test_cummins_section_refuses_bad_input():
         cummins_section(b, a, kg=1.0, kxx=1.6, omegas=w, cache=False, progress=False)
     with pytest.raises(ValueError, match="damping='linear' is not known"):
         cummins_section(a, b, kg=1.0, kxx=1.6, omegas=w, damping="linear", cache=False, progress=False)
+    with pytest.raises(ValueError, match="the dof 'sway' is named twice"):
+        cummins_section(a, b, kg=1.0, kxx=1.6, omegas=w, free=("sway", "roll", "sway"), cache=False, progress=False)
     with pytest.raises(ValueError, match="keep roll among the free dofs"):
         cummins_section(a, b, kg=1.0, kxx=1.6, omegas=w, free=("sway", "heave"), cache=False, progress=False)

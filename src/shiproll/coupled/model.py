@@ -167,6 +167,32 @@ class Memory:
             o += k
         return a, b, c
 
+    def blocks(self, dofs=None):
+        """The realisation state by state, over ``dofs`` (default its own): ``(s, w, partner, b, source, c, target)``
+        with ``z_m' = s[m] z_m + w[m] z_partner[m] + b[m] x'_source[m]`` and ``mu_target[m] += c[m] z_m`` (the
+        block-diagonal form of :meth:`matrices`, which the compiled integrator steps in O(states))."""
+        dofs = self.dofs if dofs is None else tuple(dofs)
+        s, w, partner, b, source, c, target = ([] for _ in range(7))
+        o = 0
+        for (di, dj), f in self.fits.items():
+            if di not in dofs or dj not in dofs:
+                continue
+            k = f.order
+            for q in range(k):
+                s.append(f.a[q, q])
+                mate = q + 1 if (q + 1 < k and f.a[q, q + 1] != 0.0) else (q - 1 if q > 0 and f.a[q, q - 1] != 0.0
+                                                                           else q)
+                w.append(f.a[q, mate] if mate != q else 0.0)
+                partner.append(o + mate)
+                b.append(f.b[q])
+                source.append(dofs.index(dj))
+                c.append(f.c[q])
+                target.append(dofs.index(di))
+            o += k
+        f64 = [np.asarray(x, float) for x in (s, w)]
+        return (f64[0], f64[1], np.asarray(partner, np.int64), np.asarray(b, float), np.asarray(source, np.int64),
+                np.asarray(c, float), np.asarray(target, np.int64))
+
     def report(self):
         """The order and errors of every fitted kernel as an ``xarray.Dataset`` over ``pair``."""
         import xarray as xr
@@ -379,6 +405,32 @@ class CoupledModel:
             exc = exc.sel(influenced_dof=list(dofs))
         return replace(self, dofs=dofs, mass=self.mass[ix], added_mass=self.added_mass[ix],
                        stiffness=self.stiffness[ix], damping=self.damping[ix], excitation=exc)
+
+    def to_netcdf(self, path):
+        """Write the model to one NetCDF file (:mod:`shiproll.coupled.store`); returns the path.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from shiproll.coupled import CoupledModel
+        >>> m = CoupledModel(("sway", "roll"), mass=np.diag([1e3, 800.0]), added_mass=np.diag([400.0, 100.0]),
+        ...                  stiffness=np.diag([0.0, 4000.0]), displacement=1e3, friction_moment=2.0)
+        >>> back = CoupledModel.from_netcdf(m.to_netcdf("sway_roll.nc"))
+        >>> back.dofs, back.friction_moment, bool(np.array_equal(back.stiffness, m.stiffness))
+        (('sway', 'roll'), 2.0, True)
+        """
+        from .store import write
+
+        return write(self, path)
+
+    @classmethod
+    def from_netcdf(cls, path) -> "CoupledModel":
+        """A model written by :meth:`to_netcdf`."""
+        from .store import read
+
+        kw = read(path)
+        fits = kw.pop("memory_fits")
+        return cls(memory=None if fits is None else Memory(dofs=kw["dofs"], fits=fits), **kw)
 
     def without_memory(self) -> "CoupledModel":
         """The model with constant added mass ``A_inf`` and no radiation memory."""

@@ -33,9 +33,12 @@ def pack(model, forces=None, barrier=None):
     C[r, r] = 0.0   # roll's own restoring and damping are the roll model's (per unit effective inertia)
     D[r, r] = 0.0
     if model.memory is not None:
-        am, bm, cm = model.memory.matrices(model.dofs)
+        ms, mw, mp, mb, mv, mc, mt = model.memory.blocks(model.dofs)
     else:
-        am, bm, cm = np.zeros((0, 0)), np.zeros((0, n)), np.zeros((n, 0))
+        ms, mw, mb, mc = (np.zeros(0) for _ in range(4))
+        mp, mv, mt = (np.zeros(0, np.int64) for _ in range(3))
+    cm = np.zeros((n, ms.size))
+    cm[mt, np.arange(ms.size)] = mc      # mu = C_m z: each state feeds one force
     if forces is None:
         wo, fc, fs = np.zeros(0), np.zeros((n, 0)), np.zeros((n, 0))
     else:
@@ -44,7 +47,8 @@ def pack(model, forces=None, barrier=None):
         fs = W @ forces.amplitude.imag.T
     wq = W[:, r] / W[r, r]
     c = np.ascontiguousarray
-    lin = (c(W @ C), c(W @ D), c(W @ cm), c(am), c(bm), c(fc), c(fs), c(wq), c(np.asarray(wo, float)))
+    lin = (c(W @ C), c(W @ D), c(W @ cm), c(ms), c(mw), c(mp), c(mb), c(mv), c(fc), c(fs), c(wq),
+           c(np.asarray(wo, float)))
     sys = pack_system(model.roll_model(), None, barrier)
     return sys, lin
 
@@ -105,6 +109,9 @@ class CoupledResult:
     model: CoupledModel = field(repr=False)
     forces: HarmonicForces = field(repr=False)
     budget: int = field(default=0, repr=False)
+    z: np.ndarray = field(default=None, repr=False)
+    end_state: np.ndarray = field(default=None, repr=False)
+    packed: tuple = field(default=None, repr=False)
 
     @property
     def phi(self) -> np.ndarray:
@@ -124,6 +131,70 @@ class CoupledResult:
     def message(self) -> str:
         cap = "the GZ curve's angle of vanishing stability or the one given"
         return MESSAGES.get(self.status, "status {t}").format(t=self.t_end, cap=cap, budget=self.budget)
+
+    def accelerations(self) -> np.ndarray:
+        """Accelerations of the free dofs at the output times, shape (n_dof, n_t) [m/s^2, rad/s^2]."""
+        sys, lin = self.packed
+        n = len(self.dofs)
+        states = np.ascontiguousarray(np.vstack([self.x, self.v, self.z]).T)
+        out = np.empty_like(states)
+        _cpl.rates(sys, lin, n, self.dofs.index("roll"), np.ascontiguousarray(self.t, float), states, out)
+        return out[:, n:2 * n].T.copy()
+
+    @property
+    def capsize_time(self) -> float:
+        """Time of capsize [s] (NaN if it did not capsize)."""
+        return self.t_end if self.capsized else math.nan
+
+    @property
+    def stick_time(self) -> float:
+        """Total time roll rested (friction or barrier) [s]."""
+        return float(np.sum(self.sticks["end"] - self.sticks["start"])) if len(self.sticks) else 0.0
+
+    @property
+    def success(self) -> bool:
+        return self.status >= 0
+
+    def summary(self, forcing_period=None) -> dict:
+        """Key figures of the run as plain numbers, with the keys of :meth:`shiproll.SimulationResult.summary` for
+        roll and the largest excursion of every other dof (``max_abs_<dof>`` [m or rad]).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from shiproll.coupled import CoupledModel, simulate
+        >>> m = CoupledModel(("heave", "roll"), mass=np.diag([1e3, 800.0]), added_mass=np.diag([500.0, 100.0]),
+        ...                  stiffness=np.diag([2e4, 4000.0]), displacement=1e3)
+        >>> s = simulate(m, x0={"roll": 0.1, "heave": 0.02}, t_span=(0.0, 10.0)).summary()
+        >>> round(s["max_roll_angle_deg"], 3), s["max_abs_heave"], s["impacts"]
+        (5.73, 0.02, 0)
+        """
+        duration = float(self.t_end - self.t[0]) if self.t.size else 0.0
+        angles = np.concatenate([self.phi, self.impacts["angle"], self.sticks["angle"]])
+        out = {
+            "status": self.status, "message": self.message, "duration_s": duration,
+            "dofs": " ".join(self.dofs),
+            "max_roll_angle_rad": float(angles.max()), "min_roll_angle_rad": float(angles.min()),
+            "max_roll_angle_deg": math.degrees(angles.max()), "min_roll_angle_deg": math.degrees(angles.min()),
+            "max_roll_velocity_rad_s": float(np.abs(self.dphi).max()),
+            "impacts": int(len(self.impacts)),
+            "max_impact_speed_rad_s": float(-self.impacts["velocity_before"].min()) if len(self.impacts) else 0.0,
+            "stick_intervals": int(len(self.sticks)), "stick_time_s": self.stick_time,
+            "capsized": self.capsized, "capsize_time_s": None if not self.capsized else self.capsize_time,
+            "steps_accepted": int(self.counters[1]), "steps_rejected": int(self.counters[2]),
+            "rhs_evaluations": int(self.counters[0]),
+        }
+        for i, d in enumerate(self.dofs):
+            if d != "roll":
+                out[f"max_abs_{d}"] = float(np.abs(self.x[i]).max())
+        if forcing_period is not None and math.isfinite(forcing_period) and duration > 0:
+            out["forcing_period_s"] = float(forcing_period)
+            out["impacts_per_forcing_period"] = len(self.impacts) * forcing_period / duration
+        return out
+
+    def to_netcdf(self, path) -> None:
+        """Write :meth:`to_xarray` to a NetCDF-4 file (h5netcdf engine)."""
+        self.to_xarray().to_netcdf(path, engine="h5netcdf")
 
     def position(self, dof) -> np.ndarray:
         """The time history of one dof [m or rad]."""
@@ -161,7 +232,7 @@ class CoupledResult:
         return motions(self, **kwargs)
 
 
-def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
+def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
              max_step=np.inf, capsize_angle=None, max_steps=2_000_000, chatter_height=None) -> CoupledResult:
     """Simulate the coupled motions of a floating body with nonlinear roll, impacts, sticking and capsize.
 
@@ -175,8 +246,10 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
         One-sided barrier on roll; roll stays on ``phi >= barrier.angle``. Its impacts, chattering and rests follow
         the contact rules of the one-degree-of-freedom engine; an impact is an impulse on roll alone.
     x0, v0 : dict or array_like, optional
-        Initial positions and velocities, ``{"roll": 0.1}`` or one value per free dof [m, rad; m/s, rad/s];
-        the memory starts at rest.
+        Initial positions and velocities, ``{"roll": 0.1}`` or one value per free dof [m, rad; m/s, rad/s].
+    z0 : array_like, optional
+        Initial state of the memory (``CoupledResult.end_state`` of a run to continue from carries it); None: the
+        memory starts at rest (no motion before ``t0``).
     t_span, t_eval, rtol, atol, max_step, max_steps, chatter_height
         As in :func:`shiproll.simulate` (Dormand-Prince 5(4); the error is measured over every state).
     capsize_angle : None, float, (port, starboard) or False
@@ -234,14 +307,17 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
     chatter_height = positive_float("chatter_height", 10.0 * atol if chatter_height is None else chatter_height)
     sys, lin = pack(model, forces, barrier)
     m = lin[3].shape[0]
-    y0 = np.concatenate([x, v, np.zeros(m)])
+    z = np.zeros(m) if z0 is None else finite_array("z0", z0, min_size=0)
+    if z.shape != (m,):
+        raise ValueError(f"z0 must hold the memory's {m} states (a run's end_state[2 * n_dof:]), got {z.size}")
+    y0 = np.concatenate([x, v, z])
     dense_all = t_eval is None
     te = np.zeros(0) if dense_all else np.ascontiguousarray(t_eval)
     max_steps = count("max_steps", max_steps)
     opt = _eng.make_options(rtol=rtol, atol=atol, max_step=max_step_value(max_step), max_work=max_steps,
                             cap_hi=cap_hi, cap_lo=cap_lo, chatter_height=chatter_height, dense_all=dense_all,
                             scheme="dopri5")
-    out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters = _cpl.integrate(
+    out, n_out, imp, n_imp, stk, n_stk, status, t_end, counters, y_end = _cpl.integrate(
         sys, lin, len(dofs), r, y0, float(ts[0]), float(ts[1]), te, opt)
     n = len(dofs)
     out = out[:n_out]
@@ -254,4 +330,5 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, t_span, t_ev
     sticks["kind"] = [STICK_KINDS[int(k)] for k in stk[:n_stk, 3]]
     return CoupledResult(t=out[:, 0].copy(), x=out[:, 1:1 + n].T.copy(), v=out[:, 1 + n:1 + 2 * n].T.copy(), dofs=dofs,
                          impacts=impacts, sticks=sticks, status=int(status), t_end=float(t_end), counters=counters,
-                         model=model, forces=forces, budget=int(max_steps))
+                         model=model, forces=forces, budget=int(max_steps), z=out[:, 1 + 2 * n:].T.copy(),
+                         end_state=y_end.copy(), packed=(sys, lin))
