@@ -480,11 +480,11 @@ def test_the_readme_kvlcc2_herm_figures():
     spec.loader.exec_module(mod)
     cds, sds, _ = mod.sweep()
     i, j = int(np.nanargmax(cds.roll_amplitude.values)), int(np.nanargmax(sds.roll_amplitude.values))
-    assert math.degrees(float(cds.roll_amplitude[i])) == pytest.approx(2.60, abs=0.005)
+    assert math.degrees(float(cds.roll_amplitude[i])) == pytest.approx(2.63, abs=0.005)
     assert math.degrees(float(sds.roll_amplitude[j])) == pytest.approx(2.57, abs=0.005)
     w = cds.omega.values
     k = int(np.flatnonzero(cds.phase_shift.values > 90.0)[0])
-    assert w[k - 1] == pytest.approx(2.448, abs=5e-4) and w[k] == pytest.approx(2.461, abs=5e-4)
+    assert w[k - 1] == pytest.approx(2.448, abs=5e-4) and w[k] == pytest.approx(2.460, abs=5e-4)
     assert float(sds.phase_shift[k - 1]) > 90.0           # roll alone passes 90 deg just below
-    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.42, abs=0.005)
+    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.47, abs=0.005)
     assert math.degrees(float(cds.yaw_amplitude[i])) == pytest.approx(0.028, abs=0.0005)

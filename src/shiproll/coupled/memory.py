@@ -42,11 +42,11 @@ from .._validation import positive_float
 
 #: the fit error (largest ``|K_fit(i w) - K(i w)|`` over the frequencies, relative to the largest ``|K(i w)|``) at
 #: which the order stops rising, by default
-DEFAULT_TOLERANCE = 0.02
+DEFAULT_TOLERANCE = 0.005
 #: the fit weighs each frequency by 1 / max(|K(i w)|, RELATIVE_FLOOR max |K|)
 RELATIVE_FLOOR = 0.05
 #: the highest order tried, by default
-DEFAULT_MAX_ORDER = 12
+DEFAULT_MAX_ORDER = 20
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from .scaling import froude_scale
 from .sections import Sections
 
 __all__ = ["Hull", "Sections", "froude_scale", "radiation", "convergence_study", "roll_model", "ikeda",
-           "ikeda_simplified", "split_damping", "cummins_model"]
+           "ikeda_simplified", "split_damping", "cummins_model", "cummins_section"]
 
 
 def __getattr__(name):
@@ -30,10 +30,10 @@ def __getattr__(name):
         from .rollmodel import roll_model
 
         return roll_model
-    if name == "cummins_model":
-        from .cummins import cummins_model
+    if name in ("cummins_model", "cummins_section"):
+        from . import cummins as _c
 
-        return cummins_model
+        return getattr(_c, name)
     if name in ("ikeda", "ikeda_simplified", "split_damping"):
         from . import damping as _d
 

@@ -113,10 +113,7 @@ def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, drau
     >>> m.dofs, m.memory.order > 0, round(m.natural_roll_frequency, 3)      # rad/s
     (('sway', 'heave', 'roll'), True, 1.525)
     """
-    from ..coupled import CoupledModel, Memory
-    from ..coupled.memory import DEFAULT_MAX_ORDER, DEFAULT_TOLERANCE
-    from ..model import GZCurve
-    from .rollmodel import check_bilge_keels, check_speed, gz_angles, ikeda_damping
+    from .rollmodel import check_bilge_keels, check_speed
 
     from ..coupled.model import check_dofs as check_free
 
@@ -145,32 +142,55 @@ def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, drau
                          "leave those frequencies out (omegas=)")
     a_inf = infinite_frequency_added_mass(hull, kg=kg, dofs=free, draught=T, lid=lid, rho=rho, g=g, refine=refine,
                                           omega_max=float(omegas.max()))
+    model, A = _assemble(hull, hydro, free, omegas, M=M, C=C, D=D, a_inf=a_inf, displacement=mass,
+                         fit=dict(tol=tol, max_order=max_order, fit_inf=fit_inf), gz=dict(draught=T, kg=kg, rho=rho),
+                         g=g, name=hull.name)
+    if damping == "ikeda":
+        model = _with_ikeda(model, hull, _roll_frequency(model, omegas, A), roll_amplitude, 1.0,
+                            dict(speed=check_speed(speed, hull.length, g), kg=kg,
+                                 bilge_keels=check_bilge_keels(bilge_keels), rho=rho, nu=nu, g=g))
+    return model
+
+
+def _assemble(hull, hydro, free, omegas, *, M, C, D, a_inf, displacement, fit, gz, g, name):
+    """The coupled model of the BEM's coefficients ``hydro`` and the matrices given, its memory fitted and the hull's
+    large-angle GZ curve (``gz``: the keywords of ``hull.gz_table``); returns ``(model, A)``, ``A(omega)`` the
+    added mass the memory was fitted to."""
+    from ..coupled import CoupledModel, Memory
+    from ..coupled.memory import DEFAULT_MAX_ORDER, DEFAULT_TOLERANCE
+    from ..model import GZCurve
+    from .rollmodel import gz_angles
+
     sel = dict(influenced_dof=list(free), radiating_dof=list(free))
     # as the panel method gives them: reciprocity makes A and B symmetric only as the mesh converges, and the time
     # domain is to answer as the frequency domain on the same coefficients does
     A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
     B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    memory = Memory.fit(omegas, A, B, a_inf, free, tol=DEFAULT_TOLERANCE if tol is None else tol,
-                        max_order=DEFAULT_MAX_ORDER if max_order is None else max_order, estimate_inf=bool(fit_inf))
-    a_inf = a_inf + memory.correction
-    gzt = hull.gz_table(gz_angles(), draught=T, kg=kg, rho=rho)
+    memory = Memory.fit(omegas, A, B, a_inf, free, tol=DEFAULT_TOLERANCE if fit["tol"] is None else fit["tol"],
+                        max_order=DEFAULT_MAX_ORDER if fit["max_order"] is None else fit["max_order"],
+                        estimate_inf=bool(fit["fit_inf"]))
+    gzt = hull.gz_table(gz_angles(), **gz)
     ang, gzv = gzt.heel_angle.values, gzt.gz.values.copy()
     gzv[0] = 0.0
-    curve = GZCurve(ang, gzv)
-    model = CoupledModel(free, mass=M, added_mass=a_inf, stiffness=C, displacement=mass, damping=D, memory=memory,
-                         gz=curve, excitation=hydro.excitation_force, g=g, name=hull.name)
-    if damping == "ikeda":
-        r = free.index("roll")
-        w_n = _roll_frequency(model, omegas, A)
-        amp = np.linspace(*roll_amplitude, 8) if np.size(roll_amplitude) == 2 else np.atleast_1d(roll_amplitude)
-        _, b1, b2 = ikeda_damping(hull, w_n, amp, 0.0, speed=check_speed(speed, hull.length, g), kg=kg,
-                                  bilge_keels=check_bilge_keels(bilge_keels), rho=rho, nu=nu, g=g)
-        D = D.copy()
-        D[r, r] += b1
-        from dataclasses import replace
+    model = CoupledModel(free, mass=M, added_mass=a_inf + memory.correction, stiffness=C, displacement=displacement,
+                         damping=D, memory=memory, gz=GZCurve(ang, gzv), excitation=hydro.excitation_force, g=g,
+                         name=name)
+    return model, A
 
-        model = replace(model, damping=D, roll_quadratic_damping=b2)
-    return model
+
+def _with_ikeda(model, hull, omega, roll_amplitude, scale, ikeda):
+    """The model with Ikeda's viscous roll damping at ``omega`` [rad/s]: ``B1`` added on roll-roll, ``B2`` as the
+    quadratic damping (both times ``scale``: ``1 / length`` per unit length); ``ikeda`` the method's keywords."""
+    from dataclasses import replace
+
+    from .rollmodel import ikeda_damping
+
+    amp = np.linspace(*roll_amplitude, 8) if np.size(roll_amplitude) == 2 else np.atleast_1d(roll_amplitude)
+    _, b1, b2 = ikeda_damping(hull, omega, amp, 0.0, **ikeda)
+    D = model.damping.copy()
+    r = model.roll_index
+    D[r, r] += scale * b1
+    return replace(model, damping=D, roll_quadratic_damping=scale * b2)
 
 
 def _roll_frequency(model, omegas, A):
@@ -240,13 +260,7 @@ def cummins_section(short, long, *, kg, kxx, mass=None, free=BEAM_SEA_DOFS, omeg
     >>> m.dofs, round(m.displacement, 1), round(m.natural_roll_frequency, 3)     # kg/m, rad/s
     (('sway', 'heave', 'roll'), 4100.0, 1.515)
     """
-    from dataclasses import replace
-
-    from ..coupled import CoupledModel, Memory
-    from ..coupled.memory import DEFAULT_MAX_ORDER, DEFAULT_TOLERANCE
     from ..coupled.model import check_dofs as check_free
-    from ..model import GZCurve
-    from .rollmodel import gz_angles, ikeda_damping
     from .seakeeping import per_unit_length
 
     if damping not in ("ikeda", "none"):
@@ -271,23 +285,11 @@ def cummins_section(short, long, *, kg, kxx, mass=None, free=BEAM_SEA_DOFS, omeg
          else _matrix(mass, free, "mass"))
     C = hydrostatic_stiffness(short, kg=kg, rho=rho, g=g, dofs=free).values / l1 + _matrix(springs, free, "springs")
     D = _matrix(dampers, free, "dampers")
-    sel = dict(influenced_dof=list(free), radiating_dof=list(free))
-    A = hydro.added_mass.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    B = hydro.radiation_damping.sel(**sel).transpose("omega", "influenced_dof", "radiating_dof").values
-    memory = Memory.fit(omegas, A, B, a_inf, free, tol=DEFAULT_TOLERANCE if tol is None else tol,
-                        max_order=DEFAULT_MAX_ORDER if max_order is None else max_order, estimate_inf=bool(fit_inf))
-    gzt = short.gz_table(gz_angles(), kg=kg, rho=rho)
-    ang, gzv = gzt.heel_angle.values, gzt.gz.values.copy()
-    gzv[0] = 0.0
-    model = CoupledModel(free, mass=M, added_mass=a_inf + memory.correction, stiffness=C, displacement=displacement,
-                         damping=D, memory=memory, gz=GZCurve(ang, gzv), excitation=hydro.excitation_force, g=g,
+    model, A = _assemble(short, hydro, free, omegas, M=M, C=C, D=D, a_inf=a_inf, displacement=displacement,
+                         fit=dict(tol=tol, max_order=max_order, fit_inf=fit_inf), gz=dict(kg=kg, rho=rho), g=g,
                          name=f"{short.name} per unit length")
     if damping == "ikeda":
         w = _roll_frequency(model, omegas, A) if damping_frequency is None else positive_float(
             "damping_frequency", damping_frequency)
-        amp = np.linspace(*roll_amplitude, 8) if np.size(roll_amplitude) == 2 else np.atleast_1d(roll_amplitude)
-        _, b1, b2 = ikeda_damping(short, w, amp, 0.0, speed=0.0, kg=kg, rho=rho, nu=nu, g=g)
-        D = D.copy()
-        D[free.index("roll"), free.index("roll")] += b1 / l1
-        model = replace(model, damping=D, roll_quadratic_damping=b2 / l1)
+        model = _with_ikeda(model, short, w, roll_amplitude, 1.0 / l1, dict(speed=0.0, kg=kg, rho=rho, nu=nu, g=g))
     return model
