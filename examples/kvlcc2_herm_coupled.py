@@ -27,7 +27,9 @@ TABLE = ROOT / "tests" / "data" / "kvlcc2-hull" / "sections.csv"
 LAMBDA = 68.0
 KG, KXX, KYY, KZZ, DEPTH = 18.6, 23.2, 80.0, 80.0, 30.0      # full scale [m]; KYY = KZZ = 0.25 Lpp
 MOMENT = 0.6                                                  # roll moment amplitude, model scale [N m]
-BEM_FREQUENCIES = np.linspace(0.3, 12.0, 40)                  # model scale [rad/s]
+# model scale [rad/s]; above about 7 rad/s this 560-panel mesh gives noisy coefficients (B33 jumps by a factor 3 from
+# one frequency to the next, the sway-roll coupling changes sign), which no causal memory follows
+BEM_FREQUENCIES = np.linspace(0.3, 7.2, 24)
 
 
 def hull():

@@ -478,7 +478,7 @@ def test_the_readme_kvlcc2_herm_figures():
     spec = importlib.util.spec_from_file_location("kvlcc2_herm_coupled", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    cds, sds, _ = mod.sweep()
+    cds, sds, model = mod.sweep()
     i, j = int(np.nanargmax(cds.roll_amplitude.values)), int(np.nanargmax(sds.roll_amplitude.values))
     assert math.degrees(float(cds.roll_amplitude[i])) == pytest.approx(2.63, abs=0.005)
     assert math.degrees(float(sds.roll_amplitude[j])) == pytest.approx(2.57, abs=0.005)
@@ -486,5 +486,8 @@ def test_the_readme_kvlcc2_herm_figures():
     k = int(np.flatnonzero(cds.phase_shift.values > 90.0)[0])
     assert w[k - 1] == pytest.approx(2.448, abs=5e-4) and w[k] == pytest.approx(2.460, abs=5e-4)
     assert float(sds.phase_shift[k - 1]) > 90.0           # roll alone passes 90 deg just below
-    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.47, abs=0.005)
-    assert math.degrees(float(cds.yaw_amplitude[i])) == pytest.approx(0.028, abs=0.0005)
+    assert 1e3 * float(cds.sway_amplitude[i]) == pytest.approx(0.46, abs=0.005)
+    assert math.degrees(float(cds.yaw_amplitude[i])) == pytest.approx(0.029, abs=0.0005)
+    report = model.memory.report()
+    for pair in ("roll-roll", "sway-roll", "roll-sway", "roll-yaw", "yaw-roll"):
+        assert float(report.memory_fit_error.sel(pair=pair)) < 0.005, pair
