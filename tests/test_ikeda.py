@@ -411,7 +411,7 @@ def test_strip_wave_damping_is_the_default_estimate_and_converges():
     s = box(n=3, sigma=0.9)
     ds = ikeda(s, 3.0, 0.1, kg=0.5)
     assert "strip theory" in ds.attrs["wave_source"]
-    coarse, fine = strip_wave_damping(s, 3.0, og=0.3, n=32), strip_wave_damping(s, 3.0, og=0.3, n=96)
+    coarse, fine = strip_wave_damping(s, 3.0, g_depth=0.3, n=32), strip_wave_damping(s, 3.0, g_depth=0.3, n=96)
     assert float(ds.wave[0]) == pytest.approx(coarse, rel=1e-12)
     assert coarse == pytest.approx(fine, rel=0.02)
 
