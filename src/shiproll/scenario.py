@@ -140,9 +140,9 @@ class ModelSpec(_Spec):
         return model if self.wave_moment is None else ModelWithWaveMoment(model, self.wave_moment.build())
 
 
-class HarmonicSpec(_Spec):
-    amplitude: float = Field(description="moment per unit inertia [1/s^2]")
-    omega: float = Field(gt=0, description="[rad/s]")
+class _Phased(_Spec):
+    """A phase in radians (``phase``) or degrees (``phase_deg``)."""
+
     phase: float | None = None
     phase_deg: float | None = None
 
@@ -150,6 +150,11 @@ class HarmonicSpec(_Spec):
     def _phase_in_radians(self):
         _radians("phase", self.phase, 2 * math.pi, "phase")
         return self
+
+
+class HarmonicSpec(_Phased):
+    amplitude: float = Field(description="moment per unit inertia [1/s^2]")
+    omega: float = Field(gt=0, description="[rad/s]")
 
     def build(self):
         return HarmonicMoment(self.amplitude, self.omega, _angle(self.__dict__, "phase", 0.0))
@@ -308,29 +313,15 @@ class SimulationSpec(_Spec):
         return kw
 
 
-class RollMomentSpec(_Spec):
+class RollMomentSpec(_Phased):
     amplitude: float = Field(description="roll moment amplitude [N m]: amplitude sin(omega t + phase)")
     omega: float = Field(gt=0, description="[rad/s]")
-    phase: float | None = None
-    phase_deg: float | None = None
-
-    @model_validator(mode="after")
-    def _phase_in_radians(self):
-        _radians("phase", self.phase, 2 * math.pi, "phase")
-        return self
 
 
-class CoupledWaveSpec(_Spec):
+class CoupledWaveSpec(_Phased):
     amplitude: float = Field(ge=0, description="wave amplitude [m]: amplitude cos(omega t + phase) at G")
     omega: float = Field(gt=0, description="[rad/s]")
-    phase: float | None = None
-    phase_deg: float | None = None
     heading_deg: float = Field(90.0, description="direction the waves travel to [deg], 90: beam seas from starboard")
-
-    @model_validator(mode="after")
-    def _phase_in_radians(self):
-        _radians("phase", self.phase, 2 * math.pi, "phase")
-        return self
 
 
 class CoupledIrregularSpec(_Spec):

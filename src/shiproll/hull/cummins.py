@@ -115,14 +115,7 @@ def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, drau
     """
     from .rollmodel import check_bilge_keels, check_speed
 
-    from ..coupled.model import check_dofs as check_free
-
-    if damping not in ("ikeda", "none"):
-        raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
-    free = check_free(free)   # a dof named twice is refused, not merged
-    if "roll" not in free:
-        raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
-    kg = positive_float("kg", kg)
+    free, kg = _check(free, damping, kg)
     T = hull._resolve_draught(draught, None, rho)
     hull = hull if hull.draught == T else hull.at_draught(T)
     hyd = hull.hydrostatics(draught=T, kg=kg, rho=rho, g=g)
@@ -150,6 +143,19 @@ def cummins_model(hull, *, kg, kxx, kyy=None, kzz=None, free=BEAM_SEA_DOFS, drau
                             dict(speed=check_speed(speed, hull.length, g), kg=kg,
                                  bilge_keels=check_bilge_keels(bilge_keels), rho=rho, nu=nu, g=g))
     return model
+
+
+def _check(free, damping, kg):
+    """``(free, kg)`` checked: the damping's name, each free dof once (a dof named twice is refused, not merged),
+    roll among them, KG positive."""
+    from ..coupled.model import check_dofs as check_free
+
+    if damping not in ("ikeda", "none"):
+        raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
+    free = check_free(free)
+    if "roll" not in free:
+        raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
+    return free, positive_float("kg", kg)
 
 
 def _assemble(hull, hydro, free, omegas, *, M, C, D, a_inf, displacement, fit, gz, g, name):
@@ -260,15 +266,9 @@ def cummins_section(short, long, *, kg, kxx, mass=None, free=BEAM_SEA_DOFS, omeg
     >>> m.dofs, round(m.displacement, 1), round(m.natural_roll_frequency, 3)     # kg/m, rad/s
     (('sway', 'heave', 'roll'), 4100.0, 1.515)
     """
-    from ..coupled.model import check_dofs as check_free
     from .seakeeping import per_unit_length
 
-    if damping not in ("ikeda", "none"):
-        raise ValueError(f"damping={damping!r} is not known; use 'ikeda' (viscous roll damping) or 'none'")
-    free = check_free(free)   # a dof named twice is refused, not merged
-    if "roll" not in free:
-        raise ValueError("the coupled model carries nonlinear roll: keep roll among the free dofs")
-    kg = positive_float("kg", kg)
+    free, kg = _check(free, damping, kg)
     l1, l2 = float(short.length), float(long.length)
     if not l2 > l1:
         raise ValueError(f"the long prism ({l2:g} m) must be longer than the short one ({l1:g} m)")
