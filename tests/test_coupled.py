@@ -491,3 +491,19 @@ def test_the_readme_kvlcc2_herm_figures():
     report = model.memory.report()
     for pair in ("roll-roll", "sway-roll", "roll-sway", "roll-yaw", "yaw-roll"):
         assert float(report.memory_fit_error.sel(pair=pair)) < 0.005, pair
+
+
+def test_parametric_roll_alone_equals_the_engine_with_the_same_modulation():
+    """A restoring modulation (the Mathieu equation inside its first tongue) through the coupled integrator."""
+    model = sr.RollModel(1.0, zeta=0.02)
+    mod = sr.RestoringModulation(2.0, [[0.0, 0.3]])
+    t = np.linspace(0.0, 80.0, 801)
+    ref = sr.simulate(model, mod, y0=(1e-3, 0.0), t_span=(0.0, 80.0), t_eval=t, rtol=RTOL, atol=ATOL,
+                      scheme="dopri5", capsize_angle=False)
+    cm = roll_only(model)
+    got = simulate(cm, modulation=mod, x0=[1e-3], t_span=(0.0, 80.0), t_eval=t, rtol=RTOL, atol=ATOL,
+                   capsize_angle=False)
+    assert abs(ref.phi[-1]) > 1e-2                      # it grows
+    np.testing.assert_allclose(got.phi, ref.phi, rtol=0, atol=1e-10)
+    with pytest.raises(TypeError, match="modulation must be a shiproll.RestoringModulation"):
+        simulate(cm, modulation="waves", t_span=(0.0, 1.0))

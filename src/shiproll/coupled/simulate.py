@@ -13,6 +13,8 @@ from ..barrier import Barrier
 from ..engine import coupled as _cpl
 from ..engine import integrate as _eng
 from ..engine.pack import pack_system
+from ..excitation import RestoringModulation
+from ..model import RollModel
 from ..result import IMPACT_DTYPE, STICK_DTYPE, STICK_KINDS
 from ..simulate import capsize_limits
 from ..status import CAPSIZED, MESSAGES
@@ -22,8 +24,9 @@ from .model import CoupledModel, HarmonicForces
 UNITS = {"surge": "m", "sway": "m", "heave": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 
 
-def pack(model, forces=None, barrier=None):
-    """``(sys, lin)``: the roll's packed system per unit effective roll inertia and the linear arrays of
+def pack(model, forces=None, barrier=None, roll=None, modulation=None):
+    """``(sys, lin)``: the roll's packed system per unit effective roll inertia (``roll``, default the model's
+    :meth:`~shiproll.coupled.CoupledModel.roll_model`, with a restoring ``modulation``) and the linear arrays of
     :func:`shiproll.engine.coupled.integrate`."""
     n = len(model.dofs)
     r = model.roll_index
@@ -49,7 +52,7 @@ def pack(model, forces=None, barrier=None):
     c = np.ascontiguousarray
     lin = (c(W @ C), c(W @ D), c(W @ cm), c(ms), c(mw), c(mp), c(mb), c(mv), c(fc), c(fs), c(wq),
            c(np.asarray(wo, float)))
-    sys = pack_system(model.roll_model(), None, barrier)
+    sys = pack_system(model.roll_model() if roll is None else roll, modulation, barrier)
     return sys, lin
 
 
@@ -232,7 +235,7 @@ class CoupledResult:
         return motions(self, **kwargs)
 
 
-def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
+def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, roll=None, modulation=None, t_span, t_eval=None, rtol=1e-8, atol=1e-10,
              max_step=np.inf, capsize_angle=None, max_steps=2_000_000, chatter_height=None) -> CoupledResult:
     """Simulate the coupled motions of a floating body with nonlinear roll, impacts, sticking and capsize.
 
@@ -247,6 +250,11 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_s
         the contact rules of the one-degree-of-freedom engine; an impact is an impulse on roll alone.
     x0, v0 : dict or array_like, optional
         Initial positions and velocities, ``{"roll": 0.1}`` or one value per free dof [m, rad; m/s, rad/s].
+    roll, modulation : RollModel, RestoringModulation, optional
+        Roll's own terms in a longitudinal wave: the restoring averaged over the wave and its modulation at the
+        encounter frequency, per unit effective roll inertia, as
+        ``shiproll.parametric.wave_modulation(wave, model.roll_model(), omega_e)`` returns them (parametric roll in
+        head or following seas); default the model's calm-water roll and no modulation.
     z0 : array_like, optional
         Initial state of the memory (``CoupledResult.end_state`` of a run to continue from carries it); None: the
         memory starts at rest (no motion before ``t0``).
@@ -283,6 +291,11 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_s
                          "forces from this model")
     if barrier is not None and not isinstance(barrier, Barrier):
         raise TypeError(f"barrier must be a shiproll.Barrier or None, got {type(barrier).__name__}")
+    if roll is not None and not isinstance(roll, RollModel):
+        raise TypeError(f"roll must be a shiproll.RollModel (per unit effective roll inertia) or None, got "
+                        f"{type(roll).__name__}")
+    if modulation is not None and not isinstance(modulation, RestoringModulation):
+        raise TypeError(f"modulation must be a shiproll.RestoringModulation or None, got {type(modulation).__name__}")
     dofs = model.dofs
     x = _state("x0", x0, dofs)
     v = _state("v0", v0, dofs)
@@ -296,7 +309,7 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_s
             raise ValueError(f"t_eval must be sorted and lie within t_span={tuple(ts)}")
     rtol = tolerance("rtol", rtol)
     atol = tolerance("atol", atol)
-    roll = model.roll_model()
+    roll = model.roll_model() if roll is None else roll
     cap_hi, cap_lo = capsize_limits(roll, capsize_angle)
     if not cap_lo < x[r] < cap_hi:
         raise ValueError(f"the initial roll angle {x[r]:.6g} rad is beyond the capsize angle; start inside "
@@ -305,7 +318,7 @@ def simulate(model, forces=None, *, barrier=None, x0=None, v0=None, z0=None, t_s
         raise ValueError(f"the initial roll angle {x[r]:.6g} rad lies beyond the barrier at {barrier.angle:.6g} rad; "
                          "start on the free side")
     chatter_height = positive_float("chatter_height", 10.0 * atol if chatter_height is None else chatter_height)
-    sys, lin = pack(model, forces, barrier)
+    sys, lin = pack(model, forces, barrier, roll, modulation)
     m = lin[3].shape[0]
     z = np.zeros(m) if z0 is None else finite_array("z0", z0, min_size=0)
     if z.shape != (m,):
