@@ -507,3 +507,22 @@ def test_parametric_roll_alone_equals_the_engine_with_the_same_modulation():
     np.testing.assert_allclose(got.phi, ref.phi, rtol=0, atol=1e-10)
     with pytest.raises(TypeError, match="modulation must be a shiproll.RestoringModulation"):
         simulate(cm, modulation="waves", t_span=(0.0, 1.0))
+
+
+def test_a_steady_beam_wind_heels_and_pushes_the_ship_to_its_static_offsets():
+    """Wind from port: sway on its spring settles at -F / k, roll at F h / C44 (a diagonal system)."""
+    from shiproll.seaway import Wind
+
+    m = sway_roll()
+    wind = Wind(speed=5.0, area=2.0, lever=1.0, gusts=False)
+    force = wind.steady_moment / wind.lever                    # N, 0.5 rho_air C A U^2
+    f = m.wind_forces(wind, height=0.5)
+    res = simulate(m, f, t_span=(0.0, 900.0), t_eval=[900.0], capsize_angle=False, rtol=1e-10, atol=1e-13)
+    assert res.position("sway")[-1] == pytest.approx(-force / 300.0, rel=1e-5)
+    assert res.phi[-1] == pytest.approx(force * 0.5 / 4000.0, rel=1e-5)
+    gusty = m.wind_forces(Wind(speed=5.0, area=2.0, lever=1.0, n_components=32), height=0.5, seed=3)
+    t = np.linspace(0.0, 2000.0, 200001)
+    np.testing.assert_allclose(gusty.at(t).mean(axis=0), [-force, 0.5 * force], rtol=0.05)
+    assert np.std(gusty.at(t)[:, 1]) > 0.01 * force
+    with pytest.raises(ValueError, match="height"):
+        m.wind_forces(wind, height=float("nan"))

@@ -457,6 +457,44 @@ class CoupledModel:
         amp[0, self.roll_index] = a * (math.sin(ph) + 1j * math.cos(ph))
         return HarmonicForces(self.dofs, [w], amp)
 
+    def wind_forces(self, wind, height, *, seed=0) -> HarmonicForces:
+        """The beam wind's force on sway and its moment on roll, steady and gusting, for one gust seed.
+
+        The wind (a :class:`shiproll.seaway.Wind`: speed, windage area, ``drag_coefficient``, Davenport gusts)
+        pushes with ``F = 0.5 rho_air C A U^2`` (its heeling moment over its lever), to starboard: on sway ``-F``
+        (sway is positive to port) and on roll ``F height``, ``height`` [m] the windage centre's height above G.
+        The stability codes' lever runs to the underwater centre instead, because it stands for the water's
+        reaction as well; here the hull's own hydrodynamics reacts. A steady force drifts a ship free in sway
+        without damping of slow motions: give sway a spring or a damper (``springs=``, ``dampers=`` of the hull's
+        model). Gust components as the wind draws them for this model's roll (``seed``).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from shiproll.coupled import CoupledModel
+        >>> from shiproll.seaway import Wind
+        >>> m = CoupledModel(("sway", "roll"), mass=np.diag([1e6, 3e7]), added_mass=np.diag([5e5, 5e6]),
+        ...                  stiffness=np.diag([1e5, 4e7]), displacement=1e6)
+        >>> f = m.wind_forces(Wind(speed=20.0, area=500.0, lever=8.0, gusts=False), height=10.0)
+        >>> np.round(f.at([0.0]), 1)                  # N, N m
+        array([[-122200., 1222000.]])
+        """
+        h = finite_float("height", height)
+        lever = positive_float("wind lever", wind.lever)
+        rows = [(wind.steady_moment / lever, 0.0, math.pi / 2)]          # a constant: a sin(0 t + pi/2)
+        rows += [(m / lever, w, p) for m, w, p in wind.gust_components(seed, model=self.roll_model())]
+        amp = np.zeros((len(rows), len(self.dofs)), complex)
+        omega = np.zeros(len(rows))
+        for k, (f, w, p) in enumerate(rows):          # f sin(w t + p) = Re(f (sin p + i cos p) exp(-i w t))
+            c = f * (math.sin(p) + 1j * math.cos(p))
+            if w == 0.0:
+                c = complex(f, 0.0)
+            omega[k] = w
+            amp[k, self.roll_index] = c * h
+            if "sway" in self.dofs:
+                amp[k, self.dofs.index("sway")] = -c
+        return HarmonicForces(self.dofs, omega, amp)
+
     def _excitation_at(self, omegas, heading):
         if self.excitation is None:
             raise ValueError("this model carries no wave excitation; build it from a hull (shiproll.hull.cummins_model) "
