@@ -443,18 +443,15 @@ class Scenario(_Spec):
         kw = self.simulation.kwargs()
         phi0, dphi0 = kw.pop("y0")
         kw.pop("formulation")
-        x0 = {d: v for d, v in self.coupled.initial.items()}
-        x0["roll"] = phi0
+        x0 = dict(self.coupled.initial, roll=phi0)
         return coupled_simulate(model, forces, barrier=self.barrier.build() if self.barrier else None, x0=x0,
                                 v0={"roll": dphi0}, **kw)
 
     def forcing_omega(self) -> float:
         """Frequency of the largest harmonic term of the excitation [rad/s] (NaN if none)."""
         if self.coupled is not None:
-            model, forces = self.coupled.build(Path(self.base or "."))
-            if forces is None:
-                return math.nan
-            return float(forces.omega[int(np.argmax(np.abs(forces.amplitude).max(axis=1)))])
+            _, forces = self.coupled.build(Path(self.base or "."))
+            return math.nan if forces is None else forces.dominant_omega()
         model, exc, _, _ = self.build()
         if exc is None:
             return math.nan

@@ -29,7 +29,9 @@ def write_run(scenario, result, out: Path) -> dict:
 
     out.mkdir(parents=True, exist_ok=True)
     result.to_netcdf(out / "result.nc")
-    omega = scenario.forcing_omega()
+    forces = getattr(result, "forces", None)   # a coupled run carries its forces: the model file is not read again
+    omega = scenario.forcing_omega() if scenario.coupled is None else (
+        math.nan if forces is None else forces.dominant_omega())
     summary = {"case": out.name, "scenario": scenario.name, **result.summary(2 * math.pi / omega if math.isfinite(omega) else None)}
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     if scenario.coupled is not None:   # every free dof over time, impacts marked on roll

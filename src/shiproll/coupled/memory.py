@@ -212,22 +212,8 @@ def _relocate(s, f, poles, slope, weight):
     ww = np.concatenate([weight, weight])
     coef, *_ = np.linalg.lstsq(ww[:, None] * _realify(lhs), ww * np.concatenate([f.real, f.imag]), rcond=None)
     ct = coef[n + len(extra):]
-    # the zeros of sigma(s) = 1 + sum ct phi: eigenvalues of A - b ct^T in the real block form
-    a = np.zeros((n, n))
-    bvec = np.zeros(n)
-    k = j = 0
-    while k < poles.size:
-        p = poles[k]
-        if p.imag == 0.0:
-            a[j, j] = p.real
-            bvec[j] = 1.0
-            k += 1
-            j += 1
-        else:
-            a[j:j + 2, j:j + 2] = [[p.real, p.imag], [-p.imag, p.real]]
-            bvec[j:j + 2] = [2.0, 0.0]
-            k += 2
-            j += 2
+    # the zeros of sigma(s) = 1 + sum ct phi: eigenvalues of A - b ct^T in the real block form of the poles
+    a, bvec, _ = _realisation(poles, np.zeros(poles.size, complex))
     z = np.linalg.eigvals(a - np.outer(bvec, ct))
     z = np.where(z.real > 0, -np.conj(z), z)                  # keep the poles stable (flip them)
     z = np.where(z.real == 0, z - 1e-9 * np.abs(z) - 1e-12, z)

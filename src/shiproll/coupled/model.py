@@ -255,6 +255,12 @@ class HarmonicForces:
                               np.vstack([self.amplitude, other.amplitude]),
                               np.concatenate([self.elevation, other.elevation]))
 
+    def dominant_omega(self) -> float:
+        """The frequency of the largest row [rad/s] (NaN without rows)."""
+        if self.omega.size == 0:
+            return math.nan
+        return float(self.omega[int(np.argmax(np.abs(self.amplitude).max(axis=1)))])
+
     def at(self, t) -> np.ndarray:
         """The forces at times ``t`` [s], shape ``t.shape + (n_dof,)`` [N, N m]."""
         t = np.asarray(t, float)

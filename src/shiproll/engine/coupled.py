@@ -45,16 +45,17 @@ STICK_FRICTION, STICK_BARRIER = 0.0, 1.0
 
 
 @njit(**_INNER)
-def linear_roll(t, y, lin, nd, r):
-    """``f_lin``: the roll acceleration of the linear terms alone [1/s^2] (see :func:`rhs`)."""
+def linear_row(i, t, y, lin, nd):
+    """The acceleration of dof ``i`` from the linear terms alone, ``[W (F - C x - D x' - C_m z)]_i``: for roll
+    ``f_lin`` [1/s^2] (see :func:`rhs`)."""
     Pm, Qm, Rm, ms, mw, mp, mb, mv, Wc, Ws, wq, wo = lin
     acc = 0.0
     for k in range(wo.shape[0]):
-        acc += Wc[r, k] * np.cos(wo[k] * t) + Ws[r, k] * np.sin(wo[k] * t)
+        acc += Wc[i, k] * np.cos(wo[k] * t) + Ws[i, k] * np.sin(wo[k] * t)
     for j in range(nd):
-        acc -= Pm[r, j] * y[j] + Qm[r, j] * y[nd + j]
+        acc -= Pm[i, j] * y[j] + Qm[i, j] * y[nd + j]
     for m in range(ms.shape[0]):
-        acc -= Rm[r, m] * y[2 * nd + m]
+        acc -= Rm[i, m] * y[2 * nd + m]
     return acc
 
 
@@ -65,14 +66,7 @@ def rhs(t, y, s, held, sys, lin, nd, r, out):
     nm = ms.shape[0]
     for i in range(nd):
         out[i] = y[nd + i]
-        acc = 0.0
-        for k in range(wo.shape[0]):
-            acc += Wc[i, k] * np.cos(wo[k] * t) + Ws[i, k] * np.sin(wo[k] * t)
-        for j in range(nd):
-            acc -= Pm[i, j] * y[j] + Qm[i, j] * y[nd + j]
-        for m in range(nm):
-            acc -= Rm[i, m] * y[2 * nd + m]
-        out[nd + i] = acc
+        out[nd + i] = linear_row(i, t, y, lin, nd)
     if held:
         a_roll = -out[nd + r]
         out[r] = 0.0
@@ -199,13 +193,7 @@ def _refine(t, y, h, theta, comp, level, s, sys, lin, nd, r, k, kt, w, z, e):
 @njit(**_INNER)
 def _free(t, y, sys, lin, nd, r):
     """The free force on roll at rest [1/s^2]: the linear terms and the roll's own, friction left out."""
-    return linear_roll(t, y, lin, nd, r) + free_force(t, y[r], sys)
-
-
-@njit(**_INNER)
-def _leaves(f, mf, at_barrier):
-    """+1/-1 where the free force ``f`` lets a rest go (Filippov's rule of the contact module), else 0."""
-    return rest_direction(f, mf, at_barrier)
+    return linear_row(r, t, y, lin, nd) + free_force(t, y[r], sys)
 
 
 @njit(**_INNER)
@@ -213,13 +201,13 @@ def _release(t, y, h, k, sys, lin, nd, r, mf, at_barrier, w, ta, tb):
     """First ``theta`` in ``(ta, tb]`` of a held step at which the free force lets go (bisection on the dense
     output, to round-off of the step): needs the rest to end at ``tb``. Returns ``(theta, direction)``."""
     dense(k, h, y, tb, w)
-    d_end = _leaves(_free(t + tb * h, w, sys, lin, nd, r), mf, at_barrier)
+    d_end = rest_direction(_free(t + tb * h, w, sys, lin, nd, r), mf, at_barrier)
     for _ in range(200):
         if (tb - ta) * abs(h) <= 2e-16 * max(abs(t), 1.0):
             break
         tm = 0.5 * (ta + tb)
         dense(k, h, y, tm, w)
-        d = _leaves(_free(t + tm * h, w, sys, lin, nd, r), mf, at_barrier)
+        d = rest_direction(_free(t + tm * h, w, sys, lin, nd, r), mf, at_barrier)
         if d != 0.0:
             tb = tm
             d_end = d
@@ -328,7 +316,7 @@ def _hold_ends(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w):
     prev = 0.0
     for th_s in (0.25, 0.5, 0.75, 1.0):
         dense(k, hstep, y, th_s, w)
-        if _leaves(_free(t + th_s * hstep, w, sys, lin, nd, r), mf, at_barrier) != 0.0:
+        if rest_direction(_free(t + th_s * hstep, w, sys, lin, nd, r), mf, at_barrier) != 0.0:
             return _release(t, y, hstep, k, sys, lin, nd, r, mf, at_barrier, w, prev, th_s)
         prev = th_s
     return 2.0, 0.0
